@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+project(lever VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 QUIET)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+# The library: symbolic core, solvers and writers. Globbed so that adding a file is all it takes.
+file(GLOB LEVER_SOURCES CONFIGURE_DEPENDS core/*.cpp solvers/*.cpp)
+add_library(lever_core STATIC ${LEVER_SOURCES})
+target_include_directories(lever_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lever_core PUBLIC
+  LEVER_COMPONENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/components"
+  LEVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(lever_core PUBLIC
+  Eigen3::Eigen tomlplusplus::tomlplusplus
+  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
+  SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense)
+
+file(GLOB LEVER_APP_SOURCES CONFIGURE_DEPENDS apps/lever/*.cpp)
+add_executable(lever ${LEVER_APP_SOURCES})
+target_link_libraries(lever PRIVATE lever_core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(lever PRIVATE CLI11::CLI11)
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  file(GLOB LEVER_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(lever_tests ${LEVER_TEST_SOURCES})
+  target_link_libraries(lever_tests PRIVATE lever_core GTest::gtest_main PkgConfig::MATIO)
+  target_compile_definitions(lever_tests PRIVATE LEVER_BINARY="$<TARGET_FILE:lever>")
+  add_dependencies(lever_tests lever)
+  include(GoogleTest)
+  gtest_discover_tests(lever_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+option(LEVER_BENCH "Build the benchmarks under bench/" ON)
+find_package(benchmark QUIET)
+if(LEVER_BENCH AND benchmark_FOUND)
+  file(GLOB LEVER_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  if(LEVER_BENCH_SOURCES)
+    add_executable(lever_bench ${LEVER_BENCH_SOURCES})
+    target_link_libraries(lever_bench PRIVATE lever_core benchmark::benchmark)
+  endif()
+endif()
