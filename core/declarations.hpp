@@ -1,0 +1,126 @@
+// What library files and netlists declare, as read from TOML, with source positions.
+// Nothing here is evaluated yet: values stay as written (number or text) until flattening.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace lever {
+
+// A value as written: a number, a text ("0.1 kg*m^2", "2*R", "data.csv"), or a boolean.
+struct WrittenValue {
+  std::variant<double, std::string, bool> value;
+  SourceLoc where;
+  std::string base_dir;  // directory of the file it was written in (relative paths resolve here)
+};
+
+struct ParameterDecl {
+  std::string name;
+  std::optional<WrittenValue> default_value;  // none: must be set by the instance
+  std::string unit;                           // declared unit (coherent SI), "" = dimensionless
+  bool is_string = false;                     // text parameter (file names, column names)
+  std::string doc;
+  SourceLoc where;
+};
+
+struct PortDecl {
+  std::string name;
+  std::string domain;  // electrical, rotational, translational, thermal, input, output
+  SourceLoc where;
+};
+
+struct VariableDecl {
+  std::string name;
+  std::optional<WrittenValue> start;
+  bool fixed = false;
+  std::string unit;
+  std::string doc;
+  SourceLoc where;
+};
+
+struct EquationDecl {
+  std::string text;
+  SourceLoc where;
+};
+
+// table1(NAME, x) in equations reads a table declared by its component type.
+struct TableDecl {
+  std::string name;
+  std::optional<WrittenValue> file;  // CSV file; text may use ${param} for string parameters
+  std::string x_column, y_column;    // may use ${param}
+  std::vector<double> x, y;          // inline data (when no file)
+  std::string interpolation = "linear";  // linear | smooth, may use ${param}
+  std::string extrapolation = "hold";    // hold | linear
+  std::string base_dir;
+  SourceLoc where;
+};
+
+// Initial value given for a variable of an instance: { start = ..., fixed = true }.
+struct StartOverride {
+  std::optional<WrittenValue> start;
+  std::optional<bool> fixed;
+  SourceLoc where;
+};
+
+struct InstanceDecl {
+  std::string name;
+  std::string type;
+  std::map<std::string, WrittenValue> parameters;  // parameter overrides
+  std::map<std::string, StartOverride> starts;     // variable initial values (by variable name)
+  SourceLoc where;
+};
+
+struct PortRefDecl {
+  std::string path;  // "inst.port" or, inside a composite type, "port" for the type's own port
+  SourceLoc where;
+};
+
+struct ConnectionDecl {
+  std::string name;  // net name if given, else ""
+  std::vector<PortRefDecl> ends;
+  SourceLoc where;
+};
+
+struct ComponentType {
+  std::string name;
+  std::string doc;
+  std::vector<ParameterDecl> parameters;
+  std::vector<PortDecl> ports;
+  std::vector<VariableDecl> variables;
+  std::vector<EquationDecl> equations;
+  std::vector<TableDecl> tables;
+  // A composite type is a sub-netlist: its components and their connections.
+  std::vector<InstanceDecl> components;
+  std::vector<ConnectionDecl> connections;
+  std::string file;
+  std::string base_dir;
+  SourceLoc where;
+
+  const ParameterDecl* find_parameter(const std::string& n) const;
+  const PortDecl* find_port(const std::string& n) const;
+  const VariableDecl* find_variable(const std::string& n) const;
+};
+
+struct Settings {
+  double start_time = 0.0;
+  double stop_time = 1.0;
+  double interval = 0.0;  // 0: (stop - start) / 500
+  double rtol = 1e-6;
+  double atol = 0.0;      // 0: rtol * nominal scale of each variable
+};
+
+struct Netlist {
+  std::string file;
+  std::string base_dir;
+  std::string name;
+  std::vector<std::string> library_files;  // extra library files (absolute paths)
+  Settings settings;
+  std::vector<InstanceDecl> components;
+  std::vector<ConnectionDecl> connections;
+};
+
+}  // namespace lever

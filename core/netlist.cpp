@@ -1,0 +1,74 @@
+#include "core/netlist.hpp"
+
+#include <filesystem>
+
+#include "core/library.hpp"
+#include "core/toml_reader.hpp"
+
+namespace lever {
+namespace {
+
+double read_number(const toml::node& node, const std::string& file, const std::string& what) {
+  if (auto i = node.as_integer()) return static_cast<double>(i->get());
+  if (auto f = node.as_floating_point()) return f->get();
+  throw InputError(what + " must be a number", location(node, file));
+}
+
+Settings read_settings(const toml::table& t, const std::string& file) {
+  expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol"});
+  Settings s;
+  if (auto v = t.get("start_time")) s.start_time = read_number(*v, file, "start_time");
+  if (auto v = t.get("stop_time")) s.stop_time = read_number(*v, file, "stop_time");
+  if (auto v = t.get("interval")) s.interval = read_number(*v, file, "interval");
+  if (auto v = t.get("rtol")) s.rtol = read_number(*v, file, "rtol");
+  if (auto v = t.get("atol")) s.atol = read_number(*v, file, "atol");
+  if (!(s.stop_time > s.start_time)) throw InputError("stop_time must be after start_time", location(t, file));
+  if (s.interval < 0 || !(s.rtol > 0) || s.atol < 0)
+    throw InputError("interval and atol must be >= 0 and rtol > 0", location(t, file));
+  return s;
+}
+
+}  // namespace
+
+Netlist read_netlist(const std::string& path) {
+  toml::table root = parse_toml_file(path);
+  Netlist net;
+  net.file = path;
+  net.base_dir = directory_of(path);
+  expect_keys(root, path, "the netlist", {"model", "settings", "components", "connections"});
+  if (auto m = root.get("model")) {
+    const toml::table* t = m->as_table();
+    if (!t) throw InputError("[model] must be a table", location(*m, path));
+    expect_keys(*t, path, "[model]", {"name", "doc", "library"});
+    if (auto n = t->get("name")) net.name = read_string(*n, path, "model name");
+    if (auto l = t->get("library")) {
+      const toml::array* files = l->as_array();
+      if (!files) throw InputError("library must be an array of file names", location(*l, path));
+      for (const toml::node& f : *files) {
+        std::filesystem::path p(read_string(f, path, "a library file"));
+        if (p.is_relative()) p = std::filesystem::path(net.base_dir) / p;
+        net.library_files.push_back(p.string());
+      }
+    }
+  }
+  if (net.name.empty()) net.name = std::filesystem::path(path).stem().string();
+  if (auto s = root.get("settings")) {
+    const toml::table* t = s->as_table();
+    if (!t) throw InputError("[settings] must be a table", location(*s, path));
+    net.settings = read_settings(*t, path);
+  }
+  if (auto c = root.get("components")) {
+    const toml::table* t = c->as_table();
+    if (!t) throw InputError("[components] must be a table of instances", location(*c, path));
+    for (auto&& [key, value] : *t) {
+      const std::string name(key.str());
+      const toml::table* inst = value.as_table();
+      if (!inst) throw InputError("component '" + name + "' must be a table with a type", location(key, path), name);
+      net.components.push_back(read_instance(name, *inst, path, location(key, path)));
+    }
+  }
+  if (auto c = root.get("connections")) net.connections = read_connections(*c, path);
+  return net;
+}
+
+}  // namespace lever
