@@ -1,0 +1,31 @@
+#include "core/flat_system.hpp"
+
+namespace lever {
+
+VarId FlatSystem::add_variable(FlatVariable v) {
+  const VarId id = static_cast<VarId>(variables.size());
+  by_name.emplace(v.name, id);
+  variables.push_back(std::move(v));
+  return id;
+}
+
+VarId FlatSystem::derivative(VarId x) {
+  if (variables[x].derivative != kNoVar) return variables[x].derivative;
+  FlatVariable d;
+  d.name = "der(" + variables[x].name + ")";
+  d.component = variables[x].component;
+  d.where = variables[x].where;
+  d.derivative_of = x;
+  const VarId id = add_variable(std::move(d));
+  variables[x].derivative = id;
+  return id;
+}
+
+std::vector<const Table1D*> FlatSystem::table_pointers() const {
+  std::vector<const Table1D*> out;
+  out.reserve(tables.size());
+  for (const auto& t : tables) out.push_back(t.get());
+  return out;
+}
+
+}  // namespace lever

@@ -1,0 +1,61 @@
+// The flattened model: scalar variables and residual equations, each with its provenance.
+#pragma once
+#include <limits>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/declarations.hpp"
+#include "core/expr.hpp"
+#include "core/table.hpp"
+
+namespace lever {
+
+inline constexpr VarId kNoVar = std::numeric_limits<VarId>::max();
+
+struct FlatVariable {
+  std::string name;       // full path: "inertia1.w", "r.p.v", "der(inertia1.w)"
+  std::string component;  // instance path that declares it
+  std::string unit;
+  double start = 0.0;
+  bool fixed = false;        // start is an initial condition that must hold
+  bool start_given = false;  // start was written (type or netlist), not the default 0
+  VarId derivative = kNoVar;     // der(this), if it exists
+  VarId derivative_of = kNoVar;  // for der(x): x
+  SourceLoc where;
+};
+
+enum class EquationOrigin { Component, Connection, UnconnectedPort };
+
+struct FlatEquation {
+  ExprId residual;        // residual = 0
+  std::string component;  // instance path (or the net for connection equations)
+  std::string text;       // as written, or a generated description
+  SourceLoc where;
+  EquationOrigin origin = EquationOrigin::Component;
+};
+
+struct FlatSystem {
+  std::string model_name;
+  Settings settings;
+  ExprPool pool;
+  std::vector<FlatVariable> variables;
+  std::vector<FlatEquation> equations;
+  std::vector<std::unique_ptr<Table1D>> tables;
+  std::vector<std::string> table_names;
+  std::vector<std::string> components;  // leaf instance paths
+  std::unordered_map<std::string, VarId> by_name;
+
+  VarId add_variable(FlatVariable v);
+  VarId find(const std::string& name) const {
+    auto it = by_name.find(name);
+    return it == by_name.end() ? kNoVar : it->second;
+  }
+  // The derivative variable der(x), created on first use.
+  VarId derivative(VarId x);
+  std::string describe(VarId v) const { return variables[v].name; }
+  std::vector<const Table1D*> table_pointers() const;
+};
+
+}  // namespace lever
