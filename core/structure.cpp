@@ -1,0 +1,353 @@
+#include "core/structure.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/alias.hpp"
+#include "core/graph.hpp"
+
+namespace lever {
+namespace {
+
+constexpr int kMaxDifferentiations = 8;
+
+std::string list_names(const std::vector<std::string>& items, std::size_t max_items = 10) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
+  if (items.size() > max_items) out += ", ... (" + std::to_string(items.size()) + " in all)";
+  return out;
+}
+
+class Analyzer {
+ public:
+  explicit Analyzer(FlatSystem& sys) : sys_(sys), pool_(sys.pool) {}
+
+  DaeLayout run() {
+    layout_.components = sys_.components.size();
+    layout_.flat_variables = sys_.variables.size();
+    layout_.flat_equations = sys_.equations.size();
+    alias_ = eliminate_aliases(sys_);
+    layout_.aliases_removed = alias_.removed;
+    build_graph();
+    check_balance();
+    reduce_index();
+    order_and_solve();
+    collect_constraints();
+    collect_observables();
+    collect_fixed_initial_values();
+    return std::move(layout_);
+  }
+
+ private:
+  // --- incidence ---
+  int column(VarId v) {
+    if (col_of_var_.size() <= v) col_of_var_.resize(sys_.variables.size(), -1);
+    if (col_of_var_[v] < 0) {
+      col_of_var_[v] = graph_.add_col();
+      var_of_col_.push_back(v);
+    }
+    return col_of_var_[v];
+  }
+
+  std::vector<int> incidence(ExprId e) {
+    std::vector<int> cols;
+    for (VarId v : pool_.variables(e)) cols.push_back(column(v));
+    return cols;
+  }
+
+  bool is_unknown_base(VarId v) const {
+    return !alias_.eliminated[v] && sys_.variables[v].derivative_of == kNoVar && !sys_.variables[v].name.empty() &&
+           sys_.variables[v].name[0] != '$';
+  }
+
+  void build_graph() {
+    for (const FlatEquation& eq : alias_.equations) {
+      rows_.push_back({eq.residual, eq.component, eq.text, eq.where, EquationRole::Residual, 0, kNoVar});
+      graph_.add_row(incidence(eq.residual));
+    }
+    for (VarId v = 0; v < alias_.eliminated.size(); ++v)
+      if (is_unknown_base(v)) {
+        column(v);  // a variable in no equation still needs one
+        ++layout_.unknowns;
+      }
+  }
+
+  // The variable a column stands for, counting derivatives as their base variable.
+  VarId base_of(VarId v) const {
+    while (sys_.variables[v].derivative_of != kNoVar) v = sys_.variables[v].derivative_of;
+    return v;
+  }
+
+  std::string describe_row(int r) const {
+    const EquationInfo& e = rows_[r];
+    std::string where = e.where.file.empty() ? "" : " (" + e.where.file + ":" + std::to_string(e.where.line) + ")";
+    return e.component + ": " + e.text + where;
+  }
+
+  // Counts equations against unknowns, where a variable and its derivatives are one unknown.
+  void check_balance() {
+    const std::size_t n_rows = rows_.size();
+    if (n_rows == layout_.unknowns) return;
+    BipartiteGraph collapsed;
+    std::map<VarId, int> base_col;
+    std::vector<VarId> base_var;
+    for (std::size_t r = 0; r < n_rows; ++r) {
+      std::vector<int> cols;
+      for (int c : graph_.row_cols[r]) {
+        const VarId b = base_of(var_of_col_[c]);
+        auto [it, inserted] = base_col.emplace(b, static_cast<int>(base_var.size()));
+        if (inserted) {
+          base_var.push_back(b);
+          collapsed.add_col();
+        }
+        cols.push_back(it->second);
+      }
+      std::sort(cols.begin(), cols.end());
+      cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+      collapsed.add_row(cols);
+    }
+    for (VarId v = 0; v < alias_.eliminated.size(); ++v)
+      if (is_unknown_base(v) && base_col.emplace(v, static_cast<int>(base_var.size())).second) {
+        base_var.push_back(v);
+        collapsed.add_col();
+      }
+    Matching m = maximum_matching(collapsed);
+    StructuralDefect d = structural_defect(collapsed, m);
+    std::string message;
+    std::set<std::string> components;
+    if (n_rows > layout_.unknowns) {
+      message = "too many equations: " + std::to_string(n_rows) + " equations for " +
+                std::to_string(layout_.unknowns) + " unknowns.";
+    } else {
+      message = "too few equations: " + std::to_string(n_rows) + " equations for " +
+                std::to_string(layout_.unknowns) + " unknowns.";
+    }
+    if (!d.overdetermined_rows.empty()) {
+      std::vector<std::string> eqs, vars;
+      for (int r : d.overdetermined_rows) {
+        eqs.push_back(describe_row(r));
+        components.insert(rows_[r].component);
+      }
+      for (int c : d.overdetermined_cols) vars.push_back(sys_.variables[base_var[c]].name);
+      message += "\n  over-determined: the equations\n    " + list_names(eqs, 8) + "\n  all constrain only " +
+                 (vars.empty() ? std::string("constants") : list_names(vars));
+    }
+    if (!d.underdetermined_cols.empty()) {
+      std::vector<std::string> vars;
+      for (int c : d.underdetermined_cols) {
+        vars.push_back(sys_.variables[base_var[c]].name);
+        components.insert(sys_.variables[base_var[c]].component);
+      }
+      message += "\n  under-determined: no equation is left to determine " + list_names(vars);
+    }
+    message += "\n  components involved: " + list_names({components.begin(), components.end()});
+    throw InputError(message);
+  }
+
+  void reduce_index() {
+    std::vector<int> col_derivative(graph_.cols, -1);
+    for (int c = 0; c < graph_.cols; ++c) {
+      const VarId d = sys_.variables[var_of_col_[c]].derivative;
+      if (d != kNoVar && d < col_of_var_.size() && col_of_var_[d] >= 0) col_derivative[c] = col_of_var_[d];
+    }
+    PantelidesHooks hooks;
+    hooks.derivative_col = [&](int c) {
+      const VarId d = sys_.derivative(var_of_col_[c]);
+      return column(d);
+    };
+    hooks.differentiate_row = [&](int r) {
+      EquationInfo e = rows_[r];
+      e.expr = pool_.time_derivative(rows_[r].expr, [&](VarId x) { return pool_.variable(sys_.derivative(x)); });
+      e.differentiated = rows_[r].differentiated + 1;
+      rows_.push_back(e);
+      const int row = graph_.add_row(incidence(e.expr));
+      return row;
+    };
+    try {
+      result_ = pantelides(graph_, col_derivative, hooks, kMaxDifferentiations);
+    } catch (const StructurallySingular& s) {
+      std::vector<std::string> eqs, vars;
+      std::set<std::string> components;
+      for (int r : s.defect().overdetermined_rows) {
+        if (r < static_cast<int>(rows_.size())) {
+          eqs.push_back(describe_row(r));
+          components.insert(rows_[r].component);
+        }
+      }
+      for (int c : s.defect().overdetermined_cols)
+        if (c < static_cast<int>(var_of_col_.size())) vars.push_back(sys_.variables[var_of_col_[c]].name);
+      throw InputError("structurally singular system: the equations\n    " + list_names(eqs, 8) +
+                       "\n  cannot all be satisfied by choosing " +
+                       (vars.empty() ? std::string("any unknown") : list_names(vars)) +
+                       "\n  components involved: " + list_names({components.begin(), components.end()}));
+    }
+    for (const EquationInfo& e : rows_) layout_.differentiated += e.differentiated > 0 ? 1 : 0;
+  }
+
+  // --- BLT and causalization ---
+  bool is_state(VarId v) const {
+    const int c = v < col_of_var_.size() ? col_of_var_[v] : -1;
+    return c >= 0 && c < static_cast<int>(result_.col_derivative.size()) && result_.col_derivative[c] >= 0;
+  }
+
+  // The expression standing for der(x) in IDA's y' (a state's derivative that is itself a
+  // state gets a private y' variable and a residual tying the two together).
+  VarId derivative_slot(VarId state) {
+    const VarId d = sys_.variables[state].derivative;
+    if (!is_state(d)) return d;
+    FlatVariable slot;
+    slot.name = "$yp(" + sys_.variables[state].name + ")";
+    slot.component = sys_.variables[state].component;
+    return sys_.add_variable(std::move(slot));
+  }
+
+  void order_and_solve() {
+    // States: every variable whose derivative is in the final system.
+    for (int c = 0; c < graph_.cols; ++c)
+      if (result_.col_derivative[c] >= 0) layout_.y_vars.push_back(var_of_col_[c]);
+    std::sort(layout_.y_vars.begin(), layout_.y_vars.end());
+    layout_.n_states = layout_.y_vars.size();
+    for (VarId s : layout_.y_vars) layout_.yp_vars.push_back(derivative_slot(s));
+    layout_.residuals.assign(layout_.n_states, pool_.zero());
+    layout_.residual_equation.assign(layout_.n_states, -1);
+    std::map<VarId, std::size_t> slot_of_derivative;
+    for (std::size_t i = 0; i < layout_.n_states; ++i) {
+      const VarId s = layout_.y_vars[i];
+      slot_of_derivative[sys_.variables[s].derivative] = i;
+      if (layout_.yp_vars[i] != sys_.variables[s].derivative)  // y'[s] = y[der(s)]
+        layout_.residuals[i] = pool_.sub(pool_.variable(layout_.yp_vars[i]), pool_.variable(sys_.variables[s].derivative));
+    }
+
+    // Final rows, and the dependency of each on the rows that determine its other unknowns.
+    std::vector<int> final_rows;
+    std::vector<int> index_of_row(rows_.size(), -1);
+    for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
+      if (result_.row_derivative[r] < 0) {
+        index_of_row[r] = static_cast<int>(final_rows.size());
+        final_rows.push_back(r);
+      }
+    std::vector<std::vector<int>> depends(final_rows.size());
+    for (std::size_t k = 0; k < final_rows.size(); ++k) {
+      const int r = final_rows[k];
+      for (int c : graph_.row_cols[r]) {
+        const int other = result_.matching.row_of_col(c);
+        if (other >= 0 && other != r && index_of_row[other] >= 0) depends[k].push_back(index_of_row[other]);
+      }
+    }
+    solution_.assign(sys_.variables.size(), kNoExpr);
+    const auto resolved = [&](VarId v) -> std::optional<ExprId> {
+      if (v < solution_.size() && solution_[v] != kNoExpr) return solution_[v];
+      return std::nullopt;
+    };
+    for (const std::vector<int>& block : strongly_connected_components(depends)) {
+      for (int k : block) {
+        const int r = final_rows[k];
+        rows_[r].solves = var_of_col_[result_.matching.col_of_row(r)];
+        rows_[r].expr = pool_.substitute(rows_[r].expr, resolved);
+      }
+      if (block.size() == 1 && try_explicit(final_rows[block[0]])) continue;
+      for (int k : block) add_residual(final_rows[k], slot_of_derivative);
+    }
+    for (const EquationInfo& e : rows_) layout_.equations.push_back(e);
+  }
+
+  // An algebraic unknown that appears linearly with a constant coefficient is assigned, not iterated.
+  bool try_explicit(int r) {
+    const VarId v = rows_[r].solves;
+    if (sys_.variables[v].derivative_of != kNoVar) return false;
+    auto lin = pool_.linear_in(rows_[r].expr, v);
+    if (!lin || !pool_.is_constant(lin->first) || pool_.node(lin->first).value == 0.0) return false;
+    solution_[v] = pool_.div(pool_.neg(lin->second), lin->first);
+    rows_[r].role = EquationRole::Explicit;
+    ++layout_.explicit_count;
+    return true;
+  }
+
+  void add_residual(int r, const std::map<VarId, std::size_t>& slot_of_derivative) {
+    const VarId v = rows_[r].solves;
+    ExprId residual = rows_[r].expr;
+    std::size_t slot;
+    if (auto it = slot_of_derivative.find(v); it != slot_of_derivative.end()) {
+      slot = it->second;
+      // Solved for the derivative when that is linear: F = y' - f(y) keeps the Jacobian diagonal.
+      auto lin = pool_.linear_in(residual, v);
+      if (lin && pool_.is_constant(lin->first) && pool_.node(lin->first).value != 0.0)
+        residual = pool_.add(pool_.variable(v), pool_.div(lin->second, lin->first));
+      if (layout_.yp_vars[slot] != v) residual = pool_.substitute(residual, [&](VarId x) -> std::optional<ExprId> {
+        if (x == v) return pool_.variable(layout_.yp_vars[slot]);
+        return std::nullopt;
+      });
+    } else {
+      slot = layout_.y_vars.size();
+      layout_.y_vars.push_back(v);
+      layout_.residuals.push_back(pool_.zero());
+      layout_.residual_equation.push_back(-1);
+    }
+    layout_.residuals[slot] = residual;
+    layout_.residual_equation[slot] = r;
+  }
+
+  void collect_constraints() {
+    const auto resolved = [&](VarId v) -> std::optional<ExprId> {
+      if (v < solution_.size() && solution_[v] != kNoExpr) return solution_[v];
+      return std::nullopt;
+    };
+    for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+      if (result_.row_derivative[r] < 0) continue;
+      layout_.equations[r].role = EquationRole::Constraint;
+      layout_.constraints.push_back(pool_.substitute(rows_[r].expr, resolved));
+      layout_.constraint_equation.push_back(r);
+    }
+  }
+
+  void collect_observables() {
+    const std::size_t n = sys_.variables.size();
+    solution_.resize(n, kNoExpr);
+    const auto resolved = [&](VarId v) -> std::optional<ExprId> {
+      if (v < solution_.size() && solution_[v] != kNoExpr) return solution_[v];
+      return std::nullopt;
+    };
+    layout_.value_of.resize(n);
+    layout_.observable.resize(n);
+    for (VarId v = 0; v < n; ++v) {
+      const FlatVariable& var = sys_.variables[v];
+      layout_.observable[v] = var.derivative_of == kNoVar && !var.name.empty() && var.name[0] != '$';
+      const ExprId base = v < alias_.replacement.size() ? alias_.replacement[v] : pool_.variable(v);
+      layout_.value_of[v] = pool_.substitute(base, resolved);
+    }
+  }
+
+  // A fixed start value of a variable that is not a state becomes one more initial constraint.
+  void collect_fixed_initial_values() {
+    std::set<VarId> states(layout_.y_vars.begin(), layout_.y_vars.begin() + layout_.n_states);
+    for (VarId v = 0; v < layout_.value_of.size(); ++v) {
+      const FlatVariable& var = sys_.variables[v];
+      if (!var.fixed || !layout_.observable[v] || alias_.eliminated[v] || states.count(v)) continue;
+      const ExprId value = layout_.value_of[v];
+      if (pool_.is_constant(value)) continue;  // pinned by an alias: checked when it was pinned
+      layout_.constraints.push_back(pool_.sub(value, pool_.constant(var.start)));
+      layout_.constraint_equation.push_back(-1);
+      layout_.fixed_algebraic.push_back(v);
+    }
+  }
+
+  static constexpr ExprId kNoExpr = static_cast<ExprId>(-1);
+
+  FlatSystem& sys_;
+  ExprPool& pool_;
+  DaeLayout layout_;
+  AliasResult alias_;
+  BipartiteGraph graph_;
+  std::vector<EquationInfo> rows_;
+  std::vector<int> col_of_var_;
+  std::vector<VarId> var_of_col_;
+  PantelidesResult result_;
+  std::vector<ExprId> solution_;
+};
+
+}  // namespace
+
+DaeLayout analyze(FlatSystem& sys) { return Analyzer(sys).run(); }
+
+}  // namespace lever
