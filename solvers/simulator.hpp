@@ -1,0 +1,45 @@
+// Time integration with SUNDIALS IDA: KLU sparse direct solves with the analytic Jacobian
+// (dense LU for systems small enough that it is faster), output on a fixed interval.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/compile.hpp"
+#include "core/flat_system.hpp"
+#include "core/structure.hpp"
+#include "solvers/results.hpp"
+
+namespace lever {
+
+struct SimulationOptions {
+  double start_time = 0.0;
+  double stop_time = 1.0;
+  double interval = 0.0;  // 0: (stop - start) / 500
+  double rtol = 1e-6;
+  double atol = 0.0;      // 0: rtol * max(1, |start value|) per variable
+};
+
+struct SolverStats {
+  long steps = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long factorizations = 0;  // linear solver setups: one numeric LU each
+  long error_test_failures = 0;
+  long nonlinear_iterations = 0;
+  long nonlinear_failures = 0;
+  int initialization_iterations = 0;
+  std::size_t size = 0;
+  std::size_t jacobian_nonzeros = 0;
+  std::string linear_solver;
+};
+
+// Systems at most this large use dense LU (DESIGN.md: KLU wins from about 20 unknowns).
+inline constexpr std::size_t kDenseLimit = 16;
+
+// Integrates from consistent initial values and samples `outputs` (flat variables) at every
+// output time. Throws SolverError naming the time, step size and the variables with the
+// largest error contributions when IDA fails.
+Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
+                 const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats = nullptr);
+
+}  // namespace lever
