@@ -1,0 +1,62 @@
+#include <iostream>
+
+#include "apps/lever/commands.hpp"
+#include "core/model.hpp"
+
+namespace lever::cli {
+namespace {
+
+const char* role_name(EquationRole role) {
+  switch (role) {
+    case EquationRole::Explicit: return "explicit";
+    case EquationRole::Residual: return "residual";
+    case EquationRole::Constraint: return "constraint";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::function<int()> add_inspect(CLI::App& app) {
+  auto* cmd = app.add_subcommand("inspect", "Show the flattened, simplified system with each equation's provenance");
+  auto model_path = std::make_shared<std::string>();
+  auto equations = std::make_shared<bool>(false);
+  auto variables = std::make_shared<bool>(false);
+  cmd->add_option("model", *model_path, "netlist (.toml)")->required();
+  cmd->add_flag("--equations", *equations, "list the equations");
+  cmd->add_flag("--variables", *variables, "list the variables");
+  return [=]() {
+    auto model = load_model(*model_path);
+    const FlatSystem& sys = model->system;
+    const DaeLayout& layout = model->layout;
+    const bool all = !*equations && !*variables;
+    const auto name = [&](VarId v) { return sys.variables[v].name; };
+    const auto table = [&](std::uint32_t t) { return sys.table_names[t]; };
+    if (*equations || all) {
+      std::cout << "equations (" << layout.equations.size() << "):\n";
+      for (const EquationInfo& e : layout.equations) {
+        std::cout << "  [" << role_name(e.role) << "] 0 = " << sys.pool.to_string(e.expr, name, table);
+        if (e.solves != kNoVar) std::cout << "    (solves " << name(e.solves) << ")";
+        std::cout << "\n      from " << e.component << ": " << e.text;
+        if (e.differentiated) std::cout << " (differentiated " << e.differentiated << "x)";
+        if (!e.where.file.empty()) std::cout << "  [" << e.where.file << ":" << e.where.line << "]";
+        std::cout << "\n";
+      }
+    }
+    if (*variables || all) {
+      std::cout << "variables:\n";
+      std::vector<bool> is_state(sys.variables.size(), false);
+      for (std::size_t i = 0; i < layout.n_states; ++i) is_state[layout.y_vars[i]] = true;
+      for (VarId v : model->observable_variables()) {
+        const FlatVariable& var = sys.variables[v];
+        std::cout << "  " << var.name;
+        if (!var.unit.empty()) std::cout << " [" << var.unit << "]";
+        std::cout << (is_state[v] ? "  state" : "") << "  start " << var.start << (var.fixed ? " (fixed)" : "")
+                  << "  = " << sys.pool.to_string(layout.value_of[v], name, table) << "\n";
+      }
+    }
+    return 0;
+  };
+}
+
+}  // namespace lever::cli

@@ -1,0 +1,35 @@
+// lever: acausal component-graph modeling for electrified powertrains.
+// Exit codes: 0 success, 1 solver failure, 2 bad input (netlist, library, command line).
+#include <iostream>
+#include <map>
+
+#include "apps/lever/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"lever: acausal component-graph modeling for electrified powertrains"};
+  app.require_subcommand(1);
+  std::map<const CLI::App*, std::function<int()>> actions;
+  for (auto add : {lever::cli::add_check, lever::cli::add_simulate, lever::cli::add_inspect}) {
+    auto action = add(app);
+    actions[app.get_subcommands({}).back()] = action;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    for (const CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
+  } catch (const lever::InputError& e) {
+    std::cerr << "lever: error: " << e.formatted() << "\n";
+    return 2;
+  } catch (const lever::SolverError& e) {
+    std::cerr << "lever: solver error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
