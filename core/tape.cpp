@@ -1,0 +1,101 @@
+// Tape: flattening of an expression DAG into slot-addressed instructions, and their execution.
+#include "core/tape.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include "core/table.hpp"
+
+namespace lever {
+namespace {
+
+// reachable[e]: node e is needed by some output. Children have smaller ids than parents, so one
+// sweep downwards from the largest output marks everything.
+std::vector<bool> reachable_from(const ExprPool& pool, const std::vector<ExprId>& outputs) {
+  ExprId top = 0;
+  for (ExprId e : outputs) {
+    if (e >= pool.size())
+      throw std::invalid_argument("Tape: output expression " + std::to_string(e) + " is not in the pool");
+    top = std::max(top, e);
+  }
+  std::vector<bool> reachable(outputs.empty() ? 0 : top + 1, false);
+  for (ExprId e : outputs) reachable[e] = true;
+  for (ExprId e = static_cast<ExprId>(reachable.size()); e-- > 0;) {
+    if (!reachable[e]) continue;
+    ExprId kids[3];
+    for (int i = pool.children(e, kids) - 1; i >= 0; --i) reachable[kids[i]] = true;
+  }
+  return reachable;
+}
+
+}  // namespace
+
+Tape::Tape(const ExprPool& pool, const std::vector<VarId>& inputs, const std::vector<ExprId>& outputs,
+           std::vector<const Table1D*> tables)
+    : tables_(std::move(tables)) {
+  std::unordered_map<VarId, std::size_t> input_index;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (!input_index.emplace(inputs[i], i).second)
+      throw std::invalid_argument("Tape: variable " + std::to_string(inputs[i]) + " is listed twice among the inputs");
+
+  const std::vector<bool> reachable = reachable_from(pool, outputs);
+
+  // Upwards in id order (topological): assign slots and emit instructions.
+  std::vector<std::uint32_t> slot(reachable.size(), kNoSlot);
+  for (ExprId e = 0; e < reachable.size(); ++e) {
+    if (!reachable[e]) continue;
+    const Node& n = pool.node(e);
+    const auto s = static_cast<std::uint32_t>(workspace_.size());
+    slot[e] = s;
+    workspace_.push_back(n.op == Op::Const ? n.value : 0.0);
+    switch (n.op) {
+      case Op::Const: break;
+      case Op::Time: time_slot_ = s; break;
+      case Op::Var: {
+        auto found = input_index.find(n.aux);
+        if (found == input_index.end())
+          throw std::invalid_argument("Tape: the outputs depend on variable " + std::to_string(n.aux) +
+                                      ", which is not among the inputs");
+        input_slots_.emplace_back(found->second, s);
+        break;
+      }
+      default: {
+        if (n.op == Op::Table && (n.aux >= tables_.size() || tables_[n.aux] == nullptr))
+          throw std::invalid_argument("Tape: the outputs use table " + std::to_string(n.aux) +
+                                      ", but no table was given for it");
+        ExprId kids[3];
+        const int count = pool.children(e, kids);
+        // Unused operands point at the first one, so every read stays inside the workspace.
+        const auto operand = [&](int i) { return slot[kids[i < count ? i : 0]]; };
+        code_.push_back({n.op, n.fn, n.order, n.aux, s, operand(0), operand(1), operand(2)});
+      }
+    }
+  }
+  for (ExprId e : outputs) output_slots_.push_back(slot[e]);
+}
+
+void Tape::evaluate(double t, const double* in, double* out) const {
+  double* w = workspace_.data();
+  for (const auto& [index, s] : input_slots_) w[s] = in[index];
+  if (time_slot_ != kNoSlot) w[time_slot_] = t;
+  for (const Instruction& i : code_) {
+    // The commonest operations inline; the rest share apply_op with the reference evaluator.
+    switch (i.op) {
+      case Op::Add: w[i.dst] = w[i.a] + w[i.b]; break;
+      case Op::Sub: w[i.dst] = w[i.a] - w[i.b]; break;
+      case Op::Mul: w[i.dst] = w[i.a] * w[i.b]; break;
+      case Op::Div: w[i.dst] = w[i.a] / w[i.b]; break;
+      case Op::Neg: w[i.dst] = -w[i.a]; break;
+      // Both branches were computed; a select (not arithmetic blending) keeps a NaN or inf in the
+      // branch not taken from leaking into the result.
+      case Op::If: w[i.dst] = w[i.a] != 0.0 ? w[i.b] : w[i.c]; break;
+      case Op::Table: w[i.dst] = tables_[i.table]->evaluate(w[i.a], i.order); break;
+      default: w[i.dst] = apply_op(i.op, i.fn, w[i.a], w[i.b]); break;
+    }
+  }
+  for (std::size_t k = 0; k < output_slots_.size(); ++k) out[k] = w[output_slots_[k]];
+}
+
+}  // namespace lever
