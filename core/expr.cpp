@@ -265,6 +265,10 @@ ExprId ExprPool::mul(ExprId a, ExprId b) {
   if (is_constant(b, 1.0)) return a;
   order_commutative(a, b);
   if (is_constant(a, -1.0)) return neg(b);
+  if (nodes_[b].op == Op::Neg) {  // c*(-x) -> (-c)*x, (-x)*(-y) -> x*y
+    if (is_constant(a)) return mul(constant(-nodes_[a].value), nodes_[b].a);
+    if (nodes_[a].op == Op::Neg) return mul(nodes_[a].a, nodes_[b].a);
+  }
   const Node right = nodes_[b];
   if (is_constant(a) && right.op == Op::Mul && is_constant(right.a))  // c1*(c2*x) -> (c1*c2)*x
     return mul(constant(nodes_[a].value * nodes_[right.a].value), right.b);
@@ -292,6 +296,7 @@ ExprId ExprPool::neg(ExprId a) {
   const Node n = nodes_[a];
   if (n.op == Op::Neg) return n.a;
   if (n.op == Op::Sub) return sub(n.b, n.a);
+  if (n.op == Op::Mul && is_constant(n.a)) return mul(constant(-nodes_[n.a].value), n.b);  // -(c*x) -> (-c)*x
   return intern(operation(Op::Neg, a));
 }
 

@@ -21,6 +21,12 @@ VarId FlatSystem::derivative(VarId x) {
   return id;
 }
 
+std::string FlatSystem::located(const std::string& instance) const {
+  auto it = instance_where.find(instance);
+  if (it == instance_where.end() || it->second.file.empty()) return instance;
+  return instance + " (" + it->second.file + ":" + std::to_string(it->second.line) + ")";
+}
+
 std::vector<const Table1D*> FlatSystem::table_pointers() const {
   std::vector<const Table1D*> out;
   out.reserve(tables.size());

@@ -45,6 +45,7 @@ struct FlatSystem {
   std::vector<std::unique_ptr<Table1D>> tables;
   std::vector<std::string> table_names;
   std::vector<std::string> components;  // leaf instance paths
+  std::unordered_map<std::string, SourceLoc> instance_where;  // every instance path -> its declaration
   std::unordered_map<std::string, VarId> by_name;
 
   VarId add_variable(FlatVariable v);
@@ -55,6 +56,8 @@ struct FlatSystem {
   // The derivative variable der(x), created on first use.
   VarId derivative(VarId x);
   std::string describe(VarId v) const { return variables[v].name; }
+  // "name (file:line)" for messages; the bare name when the instance is unknown.
+  std::string located(const std::string& instance) const;
   std::vector<const Table1D*> table_pointers() const;
 };
 

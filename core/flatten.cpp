@@ -81,6 +81,7 @@ class Flattener {
     const ComponentType* type = library_.find(decl.type);
     if (!type) throw InputError("unknown component type '" + decl.type + "'" + suggestion(decl.type), decl.where, path);
     if (!instances_.insert(path).second) throw InputError("duplicate instance '" + path + "'", decl.where, path);
+    sys_.instance_where[path] = decl.where;
     check_overrides(*type, decl, path);
     scopes_.push_back(std::make_unique<ParameterScope>(*type, decl, path, &parent, sys_.pool));
     const ParameterScope& scope = *scopes_.back();

@@ -5,9 +5,22 @@
 #include <filesystem>
 
 #include "core/toml_reader.hpp"
+#include "core/units.hpp"
 
 namespace lever {
 namespace {
+
+// Declared units are coherent SI, so that a bare number always means an SI value.
+std::string read_declared_unit(const toml::node& node, const std::string& file, const std::string& name) {
+  const std::string text = read_string(node, file, "unit of '" + name + "'");
+  try {
+    if (is_coherent_si(parse_unit(text))) return text;
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (unit of '" + name + "')", location(node, file));
+  }
+  throw InputError("the unit of '" + name + "' must be coherent SI (like rad/s, not rpm): values can still be written as \"3000 rpm\"",
+                   location(node, file));
+}
 
 const toml::table& as_table(const toml::node& node, const std::string& file, const std::string& what) {
   if (const toml::table* t = node.as_table()) return *t;
@@ -26,7 +39,7 @@ ParameterDecl read_parameter(const std::string& name, const toml::node& node, co
   }
   expect_keys(*t, file, "parameter '" + name + "'", {"default", "unit", "doc", "type"});
   if (auto d = t->get("default")) p.default_value = read_value(*d, file, "default of '" + name + "'");
-  if (auto u = t->get("unit")) p.unit = read_string(*u, file, "unit of '" + name + "'");
+  if (auto u = t->get("unit")) p.unit = read_declared_unit(*u, file, name);
   if (auto d = t->get("doc")) p.doc = read_string(*d, file, "doc of '" + name + "'");
   if (auto k = t->get("type")) {
     const std::string kind = read_string(*k, file, "type of '" + name + "'");
@@ -44,7 +57,7 @@ VariableDecl read_variable(const std::string& name, const toml::node& node, cons
   const toml::table& t = as_table(node, file, "variable '" + name + "'");
   expect_keys(t, file, "variable '" + name + "'", {"start", "unit", "doc", "fixed"});
   if (auto s = t.get("start")) v.start = read_value(*s, file, "start of '" + name + "'");
-  if (auto u = t.get("unit")) v.unit = read_string(*u, file, "unit of '" + name + "'");
+  if (auto u = t.get("unit")) v.unit = read_declared_unit(*u, file, name);
   if (auto d = t.get("doc")) v.doc = read_string(*d, file, "doc of '" + name + "'");
   if (auto f = t.get("fixed")) {
     if (!f->is_boolean()) throw InputError("fixed must be true or false", location(*f, file));

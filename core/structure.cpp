@@ -85,6 +85,31 @@ class Analyzer {
     return e.component + ": " + e.text + where;
   }
 
+  // The components an equation is about: its own, and the owners of its variables (a
+  // connection equation belongs to a net, not to a component).
+  void add_owners(int r, std::set<std::string>& components) const {
+    if (sys_.instance_where.count(rows_[r].component)) components.insert(rows_[r].component);
+    for (int c : graph_.row_cols[r]) components.insert(sys_.variables[base_of(var_of_col_[c])].component);
+  }
+
+  // Ends a structural message with the components involved, located, and points the error at the
+  // first of them that has a place in a file.
+  [[noreturn]] void throw_with_components(std::string message, const std::set<std::string>& components) const {
+    std::vector<std::string> located;
+    SourceLoc where;
+    std::string first;
+    for (const std::string& c : components) {
+      located.push_back(sys_.located(c));
+      auto it = sys_.instance_where.find(c);
+      if (where.file.empty() && it != sys_.instance_where.end()) {
+        where = it->second;
+        first = c;
+      }
+    }
+    message += "\n  components involved: " + list_names(located);
+    throw InputError(message, where, first);
+  }
+
   // Counts equations against unknowns, where a variable and its derivatives are one unknown.
   void check_balance() {
     const std::size_t n_rows = rows_.size();
@@ -127,7 +152,7 @@ class Analyzer {
       std::vector<std::string> eqs, vars;
       for (int r : d.overdetermined_rows) {
         eqs.push_back(describe_row(r));
-        components.insert(rows_[r].component);
+        add_owners(r, components);
       }
       for (int c : d.overdetermined_cols) vars.push_back(sys_.variables[base_var[c]].name);
       message += "\n  over-determined: the equations\n    " + list_names(eqs, 8) + "\n  all constrain only " +
@@ -141,8 +166,7 @@ class Analyzer {
       }
       message += "\n  under-determined: no equation is left to determine " + list_names(vars);
     }
-    message += "\n  components involved: " + list_names({components.begin(), components.end()});
-    throw InputError(message);
+    throw_with_components(message, components);
   }
 
   void reduce_index() {
@@ -172,15 +196,15 @@ class Analyzer {
       for (int r : s.defect().overdetermined_rows) {
         if (r < static_cast<int>(rows_.size())) {
           eqs.push_back(describe_row(r));
-          components.insert(rows_[r].component);
+          add_owners(r, components);
         }
       }
       for (int c : s.defect().overdetermined_cols)
         if (c < static_cast<int>(var_of_col_.size())) vars.push_back(sys_.variables[var_of_col_[c]].name);
-      throw InputError("structurally singular system: the equations\n    " + list_names(eqs, 8) +
-                       "\n  cannot all be satisfied by choosing " +
-                       (vars.empty() ? std::string("any unknown") : list_names(vars)) +
-                       "\n  components involved: " + list_names({components.begin(), components.end()}));
+      throw_with_components("structurally singular system: the equations\n    " + list_names(eqs, 8) +
+                                "\n  cannot all be satisfied by choosing " +
+                                (vars.empty() ? std::string("any unknown") : list_names(vars)),
+                            components);
     }
     for (const EquationInfo& e : rows_) layout_.differentiated += e.differentiated > 0 ? 1 : 0;
   }

@@ -1,5 +1,6 @@
 #include "solvers/initializer.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -38,15 +39,21 @@ class InitSystem {
     return e.col < static_cast<int>(ns_) ? static_cast<int>(n_) + e.col : e.col;
   }
 
+  static std::string describe(const EquationInfo& e) {
+    std::string out = e.component + ": " + e.text;
+    if (!e.where.file.empty()) out += " (" + e.where.file + ":" + std::to_string(e.where.line) + ")";
+    return out;
+  }
+
   std::string equation_name(int row) const {
     if (row < static_cast<int>(n_)) {
       const int eq = layout_.residual_equation[row];
       if (eq < 0) return "der(" + sys_.variables[layout_.y_vars[row]].name + ")";
-      return layout_.equations[eq].component + ": " + layout_.equations[eq].text;
+      return describe(layout_.equations[eq]);
     }
     const std::size_t k = row - n_;
     const int eq = layout_.constraint_equation[k];
-    if (eq >= 0) return layout_.equations[eq].component + ": " + layout_.equations[eq].text;
+    if (eq >= 0) return describe(layout_.equations[eq]);
     std::size_t fixed_index = 0;
     for (std::size_t j = 0; j < k; ++j) fixed_index += layout_.constraint_equation[j] < 0 ? 1 : 0;
     const FlatVariable& v = sys_.variables[layout_.fixed_algebraic[fixed_index]];
@@ -121,9 +128,7 @@ class InitSystem {
       jac.setFromTriplets(triplets.begin(), triplets.end());
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
       lu.compute(jac);
-      if (lu.info() != Eigen::Success)
-        throw SolverError("initialization: the initial system is singular at t = " + std::to_string(t0_) +
-                          " (check start values; the system may be numerically singular)");
+      if (lu.info() != Eigen::Success) throw_singular(jac);
       const Eigen::VectorXd step = lu.solve(-f);
       if (negligible(step, y, yp)) return iteration + 1;
       // Damped: halve the step until the residual norm decreases.
@@ -143,6 +148,28 @@ class InitSystem {
     f.cwiseAbs().maxCoeff(&worst);
     throw SolverError("initialization did not converge: the largest residual is " + std::to_string(f[worst]) +
                       " in '" + equation_name(static_cast<int>(worst)) + "'");
+  }
+
+  // A singular initial Jacobian with a structurally regular system means some equations are
+  // linearly dependent (one repeated, or contradicting another): a modeling error, named here.
+  [[noreturn]] void throw_singular(const Eigen::SparseMatrix<double>& jac) const {
+    constexpr Eigen::Index kLargestDense = 3000;
+    std::string names;
+    if (jac.rows() <= kLargestDense) {
+      const Eigen::MatrixXd transposed = Eigen::MatrixXd(jac).transpose();
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(transposed);
+      lu.setThreshold(1e-10);
+      const Eigen::MatrixXd left_null = lu.kernel();
+      int listed = 0;
+      for (Eigen::Index r = 0; r < left_null.rows() && listed < 8; ++r)
+        if (left_null.cols() > 0 && left_null.row(r).cwiseAbs().maxCoeff() > 1e-8) {
+          names += "\n    " + equation_name(static_cast<int>(r));
+          ++listed;
+        }
+    }
+    throw InputError("the equations are linearly dependent at t = " + std::to_string(t0_) +
+                     " (an equation repeated, or two that contradict each other):" +
+                     (names.empty() ? std::string(" the system is numerically singular") : names));
   }
 
   // A Newton step below round-off of the unknowns: converged even if residual scales are large.

@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 
@@ -103,13 +104,18 @@ std::string failure_report(IdaRun& run, const DaeLayout& layout, const FlatSyste
   N_VDestroy(weights);
   N_VDestroy(errors);
   std::sort(contributions.begin(), contributions.end(), std::greater<>());
-  std::string msg = "the solver failed at t = " + std::to_string(t) + " s with step size " + std::to_string(h) +
-                    " s (IDA flag " + std::to_string(flag) + ")";
+  char head[160];
+  std::snprintf(head, sizeof head, "the solver failed at t = %.9g s with step size %.3g s (IDA flag %d)", t, h, flag);
+  std::string msg = head;
   if (!run.last_message.empty()) msg += ": " + run.last_message;
   if (!contributions.empty()) {
     msg += "\n  largest error contributions:";
     for (std::size_t k = 0; k < contributions.size() && k < 5; ++k)
-      msg += "\n    " + sys.variables[contributions[k].second].name + " (" + std::to_string(contributions[k].first) + ")";
+    {
+      char share[64];
+      std::snprintf(share, sizeof share, " (weighted local error %.3g)", contributions[k].first);
+      msg += "\n    " + sys.variables[contributions[k].second].name + share;
+    }
   }
   return msg;
 }
@@ -147,7 +153,8 @@ Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout&
 
   IdaRun run;
   run.dae = &dae;
-  run.dense = n <= kDenseLimit;
+  run.dense = options.linear_solver == LinearSolver::Dense ||
+              (options.linear_solver == LinearSolver::Automatic && n <= kDenseLimit);
   run.jac_values.resize(dae.jacobian_pattern().nnz());
   check(SUNContext_Create(nullptr, &run.ctx), "SUNContext_Create");
   const auto len = static_cast<sunindextype>(n);
@@ -168,7 +175,10 @@ Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout&
   check(IDASVtolerances(run.mem, options.rtol, run.atol), "IDASVtolerances");
   check(IDASetUserData(run.mem, &run), "IDASetUserData");
   check(IDASetId(run.mem, run.id), "IDASetId");
-  check(IDASetMaxNumSteps(run.mem, 10000000), "IDASetMaxNumSteps");
+  // A step below 1e-12 of the horizon, or 10^5 steps between two outputs, means the solution is
+  // escaping (a singularity, a chattering switch): fail with a report instead of crawling on.
+  check(IDASetMaxNumSteps(run.mem, 100000), "IDASetMaxNumSteps");
+  check(IDASetMinStep(run.mem, 1e-12 * (options.stop_time - options.start_time)), "IDASetMinStep");
   check(IDASetStopTime(run.mem, options.stop_time), "IDASetStopTime");
   if (run.dense) {
     run.matrix = SUNDenseMatrix(len, len, run.ctx);

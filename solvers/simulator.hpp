@@ -11,12 +11,15 @@
 
 namespace lever {
 
+enum class LinearSolver { Automatic, Dense, Klu };
+
 struct SimulationOptions {
   double start_time = 0.0;
   double stop_time = 1.0;
   double interval = 0.0;  // 0: (stop - start) / 500
   double rtol = 1e-6;
   double atol = 0.0;      // 0: rtol * max(1, |start value|) per variable
+  LinearSolver linear_solver = LinearSolver::Automatic;  // Automatic: dense up to kDenseLimit unknowns
 };
 
 struct SolverStats {

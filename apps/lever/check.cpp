@@ -2,6 +2,7 @@
 
 #include "apps/lever/commands.hpp"
 #include "core/model.hpp"
+#include "solvers/initializer.hpp"
 
 namespace lever::cli {
 
@@ -12,6 +13,7 @@ std::function<int()> add_check(CLI::App& app) {
   return [model_path]() {
     auto model = load_model(*model_path);
     const DaeLayout& l = model->layout;
+    const InitialValues init = initialize(*model->dae, model->system, l, model->netlist.settings.start_time);
     std::cout << "model " << model->system.model_name << ": ok\n"
               << "  components               " << l.components << "\n"
               << "  variables (flattened)    " << l.flat_variables << "\n"
@@ -23,7 +25,9 @@ std::function<int()> add_check(CLI::App& app) {
               << "  solver unknowns          " << l.size() << " (" << l.n_states << " differential, "
               << l.size() - l.n_states << " algebraic)\n"
               << "  explicit assignments     " << l.explicit_count << "\n"
-              << "  jacobian nonzeros        " << model->dae->jacobian_pattern().nnz() << "\n";
+              << "  jacobian nonzeros        " << model->dae->jacobian_pattern().nnz() << "\n"
+              << "  initial values           consistent (" << init.newton_iterations << " Newton iterations, "
+              << init.released.size() << " start values adjusted)\n";
     return 0;
   };
 }

@@ -15,6 +15,7 @@ struct SimulateArgs {
   std::vector<std::string> sets;
   std::string output;
   std::string signals;
+  std::string linear_solver = "auto";
   bool stats = false;
 };
 
@@ -46,6 +47,8 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("--set", args->sets, "parameter override inst.param=value (repeatable)");
   cmd->add_option("--output,-o", args->output, "result file, .csv or .mat (default: CSV on standard output)");
   cmd->add_option("--signals", args->signals, "comma-separated signals to write (default: every named variable)");
+  cmd->add_option("--linear-solver", args->linear_solver, "auto (dense LU for small systems, else KLU), dense or klu")
+      ->check(CLI::IsMember({"auto", "dense", "klu"}));
   cmd->add_flag("--stats", args->stats, "print solver statistics on standard error");
   return [args]() {
     const auto start = std::chrono::steady_clock::now();
@@ -55,6 +58,8 @@ std::function<int()> add_simulate(CLI::App& app) {
     const Settings& s = model->netlist.settings;
     SimulationOptions options{s.start_time, args->stop_time.value_or(s.stop_time), args->interval.value_or(s.interval),
                               args->rtol.value_or(s.rtol), s.atol};
+    if (args->linear_solver == "dense") options.linear_solver = LinearSolver::Dense;
+    if (args->linear_solver == "klu") options.linear_solver = LinearSolver::Klu;
     if (!(options.stop_time > options.start_time)) throw InputError("--stop-time must be after the start time");
     if (options.interval < 0) throw InputError("--interval must be positive");
     const auto compiled = std::chrono::steady_clock::now();
