@@ -1,6 +1,7 @@
 #include "core/alias.hpp"
 
 #include <cmath>
+#include <unordered_map>
 
 namespace lever {
 namespace {
@@ -91,8 +92,9 @@ class AliasEliminator {
 
   AliasResult run() {
     AliasResult out;
-    for (const FlatEquation& eq : sys_.equations) {
-      if (!absorb(eq)) out.equations.push_back(eq);
+    for (std::size_t k = 0; k < sys_.equations.size(); ++k) {
+      current_ = k;
+      if (!absorb(sys_.equations[k])) out.equations.push_back(sys_.equations[k]);
     }
     sets_.grow(sys_.variables.size());
     const std::size_t n = sys_.variables.size();
@@ -132,8 +134,11 @@ class AliasEliminator {
 
   bool pin(VarId x, double value, const FlatEquation& eq) {
     Canonical c = sets_.find(x);
-    if (sets_.pinned(c.root)) return false;  // already constant: keep (redundant or contradictory)
     const double root_value = value / c.sign;
+    if (sets_.pinned(c.root)) {
+      const bool same = std::abs(sets_.value(c.root) - root_value) <= 1e-12 * (1 + std::abs(root_value));
+      throw_loop(c.root, same ? "redundant" : "contradictory");
+    }
     FlatVariable& var = sys_.variables[c.root];
     if (var.fixed && std::abs(var.start - root_value) > 1e-12 * (1 + std::abs(root_value)))
       throw InputError("the initial value " + std::to_string(var.start) + " of '" + var.name +
@@ -141,6 +146,7 @@ class AliasEliminator {
                            std::to_string(root_value),
                        eq.where, eq.component);
     sets_.pin(c.root, root_value);
+    record(c.root);
     if (var.derivative != kNoVar) pin_derivatives(var.derivative);
     return true;
   }
@@ -161,12 +167,18 @@ class AliasEliminator {
   bool join(VarId x, double s, VarId y, const FlatEquation& eq) {
     Canonical cx = sets_.find(x), cy = sets_.find(y);
     if (sets_.pinned(cx.root) || sets_.pinned(cy.root)) {
-      if (sets_.pinned(cx.root) && sets_.pinned(cy.root)) return false;
+      if (sets_.pinned(cx.root) && sets_.pinned(cy.root)) {
+        const double vx = cx.sign * sets_.value(cx.root), vy = s * cy.sign * sets_.value(cy.root);
+        throw_loop(cx.root, std::abs(vx - vy) <= 1e-12 * (1 + std::abs(vx)) ? "redundant" : "contradictory");
+      }
       // x = s*y with one side constant pins the other
       if (sets_.pinned(cy.root)) return pin(x, s * cy.sign * sets_.value(cy.root), eq);
       return pin(y, cx.sign * sets_.value(cx.root) / s, eq);
     }
-    if (cx.root == cy.root) return false;  // a loop of aliases: keep as an equation
+    if (cx.root == cy.root) {
+      if (cx.sign == s * cy.sign) throw_loop(cx.root, "redundant");
+      return false;  // x = -x: a real equation (x = 0), left to the solver
+    }
     // cx.sign * X = s * cy.sign * Y  ->  X = t * Y
     const double t = s * cy.sign / cx.sign;
     VarId keep = cy.root, drop = cx.root;
@@ -177,6 +189,9 @@ class AliasEliminator {
     }
     merge_start(drop, drop_sign, keep, eq);
     sets_.link(drop, drop_sign, keep);
+    record(drop);
+    members_[keep].insert(members_[keep].end(), members_[drop].begin(), members_[drop].end());
+    members_[drop].clear();
     link_derivatives(drop, drop_sign, keep);
     return true;
   }
@@ -208,8 +223,31 @@ class AliasEliminator {
     link_derivatives(dd, sign, dk);
   }
 
+  // Equations absorbed into each alias class, to explain a loop.
+  void record(VarId root) { members_[root].push_back(current_); }
+
+  // An alias equation between quantities that earlier aliases already made one: the set is
+  // over-determined, and the equations that made it are named.
+  [[noreturn]] void throw_loop(VarId root, const std::string& kind) {
+    std::vector<std::size_t> involved = members_[root];
+    involved.push_back(current_);
+    std::string list;
+    for (std::size_t k = 0; k < involved.size() && k < 10; ++k) {
+      const FlatEquation& e = sys_.equations[involved[k]];
+      list += "\n    " + e.component + ": " + e.text;
+      if (!e.where.file.empty()) list += " (" + e.where.file + ":" + std::to_string(e.where.line) + ")";
+    }
+    const FlatEquation& eq = sys_.equations[current_];
+    throw InputError("over-determined: \"" + eq.text + "\" is " + kind +
+                         ": these equations already make the same quantity (" + sys_.variables[root].name +
+                         ") equal or constant:" + list,
+                     eq.where, eq.component);
+  }
+
   FlatSystem& sys_;
   AliasSets sets_;
+  std::unordered_map<VarId, std::vector<std::size_t>> members_;
+  std::size_t current_ = 0;
 };
 
 }  // namespace

@@ -69,6 +69,7 @@ struct StartOverride {
 struct InstanceDecl {
   std::string name;
   std::string type;
+  SourceLoc type_where;  // the type value itself
   std::map<std::string, WrittenValue> parameters;  // parameter overrides
   std::map<std::string, StartOverride> starts;     // variable initial values (by variable name)
   SourceLoc where;

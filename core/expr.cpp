@@ -239,12 +239,20 @@ ExprId ExprPool::variable(VarId v) {
 
 ExprId ExprPool::time() { return intern(operation(Op::Time, 0)); }
 
+// c*x with a constant c < 0 (c is always the left operand of a canonical product).
+bool ExprPool::negative_multiple(ExprId e) const {
+  const Node& n = nodes_[e];
+  return n.op == Op::Mul && nodes_[n.a].op == Op::Const && nodes_[n.a].value < 0;
+}
+
 ExprId ExprPool::add(ExprId a, ExprId b) {
   if (auto folded = fold(operation(Op::Add, a, b))) return *folded;
   if (is_constant(a, 0.0)) return b;
   if (is_constant(b, 0.0)) return a;
   if (nodes_[b].op == Op::Neg) return sub(a, nodes_[b].a);
   if (nodes_[a].op == Op::Neg) return sub(b, nodes_[a].a);
+  if (negative_multiple(b)) return sub(a, mul(constant(-nodes_[nodes_[b].a].value), nodes_[b].b));  // a + (-c)*x
+  if (negative_multiple(a)) return sub(b, mul(constant(-nodes_[nodes_[a].a].value), nodes_[a].b));
   order_commutative(a, b);
   return intern(operation(Op::Add, a, b));
 }
@@ -255,6 +263,7 @@ ExprId ExprPool::sub(ExprId a, ExprId b) {
   if (is_constant(a, 0.0)) return neg(b);
   if (a == b) return zero_;
   if (nodes_[b].op == Op::Neg) return add(a, nodes_[b].a);
+  if (negative_multiple(b)) return add(a, mul(constant(-nodes_[nodes_[b].a].value), nodes_[b].b));  // a - (-c)*x
   return intern(operation(Op::Sub, a, b));
 }
 

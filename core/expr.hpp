@@ -119,6 +119,7 @@ class ExprPool {
 
  private:
   ExprId intern(const Node& n);
+  bool negative_multiple(ExprId e) const;
   // The constant value of n if all its operands are constants and n can be folded.
   std::optional<ExprId> fold(const Node& n);
   // Constant first, otherwise smaller id first: a+b and b+a become one node.

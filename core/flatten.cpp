@@ -79,7 +79,8 @@ class Flattener {
   void instantiate(const InstanceDecl& decl, const std::string& path, const ParameterScope& parent, int depth) {
     if (depth > kMaxDepth) throw InputError("composite types nest too deeply (a type containing itself?)", decl.where, path);
     const ComponentType* type = library_.find(decl.type);
-    if (!type) throw InputError("unknown component type '" + decl.type + "'" + suggestion(decl.type), decl.where, path);
+    if (!type)
+      throw InputError("unknown component type '" + decl.type + "'" + suggestion(decl.type), decl.type_where, path);
     if (!instances_.insert(path).second) throw InputError("duplicate instance '" + path + "'", decl.where, path);
     sys_.instance_where[path] = decl.where;
     check_overrides(*type, decl, path);
@@ -177,7 +178,7 @@ class Flattener {
       if (v == kNoVar) throw InputError("'" + decl.type + "' has no variable '" + name + "'", start.where, path);
       FlatVariable& var = sys_.variables[v];
       if (start.start) {
-        var.start = parent.evaluate(*start.start, var.unit, name);
+        var.start = parent.evaluate(*start.start, var.unit, name, path);
         var.start_given = true;
       }
       if (start.fixed) var.fixed = *start.fixed;
@@ -273,7 +274,7 @@ class Flattener {
       if (name.size() > inst.size() && name.compare(0, inst.size() + 1, inst + ".") == 0 &&
           name.find('.', inst.size() + 1) == std::string::npos)
         ports.push_back(name.substr(inst.size() + 1));
-    throw InputError("component '" + inst + "' has no port '" + end.path.substr(dot + 1) + "'" +
+    throw InputError("no port '" + end.path.substr(dot + 1) + "'" +
                          (ports.empty() ? "" : " (ports: " + join(ports, 40) + ")"),
                      end.where, inst);
   }
@@ -353,7 +354,8 @@ class Flattener {
     if (drivers.empty()) {
       if (sinks.empty()) return;
       const Endpoint& s = endpoints_[sinks.front()];
-      throw InputError("signal input '" + s.name + "' is not connected to any output", s.where, s.component);
+      throw InputError("signal input '" + s.name + "' is not connected to any output", sys_.instance_where[s.component],
+                       s.component);
     }
     const Endpoint& d = endpoints_[drivers.front()];
     for (int s : sinks) {
@@ -389,11 +391,17 @@ class Flattener {
       net_of_potential[endpoints_[e].across] = net;
     }
     if (circuit_of_net.empty()) return;
+    // Nets are joined into one circuit by the components between them, and the inside and
+    // outside of a composite's port (same potential variable) are one node.
     std::map<std::string, int> first_net_of_component;
+    std::map<VarId, int> circuit_of_potential;
     for (int e = 0; e < static_cast<int>(endpoints_.size()); ++e) {
       const Endpoint& ep = endpoints_[e];
-      if (std::string(ep.domain->name) != "electrical" || ep.sign < 0) continue;
+      if (std::string(ep.domain->name) != "electrical") continue;
       const int circuit = circuit_of_net[sets_.find(e)];
+      if (auto [it, inserted] = circuit_of_potential.emplace(ep.across, circuit); !inserted)
+        circuits.unite(circuit, it->second);
+      if (ep.sign < 0) continue;
       auto [it, inserted] = first_net_of_component.emplace(ep.component, circuit);
       if (!inserted) circuits.unite(circuit, it->second);
     }
@@ -409,9 +417,11 @@ class Flattener {
       if (!grounded.count(circuits.find(circuit))) floating[circuits.find(circuit)].push_back(component);
     if (!floating.empty()) {
       const auto& components = floating.begin()->second;
-      throw InputError("missing electrical ground: the circuit of " + join(components) +
+      std::vector<std::string> located;
+      for (const auto& c : components) located.push_back(sys_.located(c));
+      throw InputError("missing electrical ground: the circuit of " + join(located) +
                            " has no reference potential (connect a Ground to it)",
-                       SourceLoc{}, components.front());
+                       sys_.instance_where[components.front()], components.front());
     }
   }
 

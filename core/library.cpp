@@ -155,6 +155,7 @@ InstanceDecl read_instance(const std::string& name, const toml::table& table, co
   auto type = table.get("type");
   if (!type) throw InputError("component '" + name + "' has no type", where, name);
   inst.type = read_string(*type, file, "type of '" + name + "'");
+  inst.type_where = location(*type, file);
   for (auto&& [key, value] : table) {
     const std::string k(key.str());
     if (k == "type") continue;
@@ -170,7 +171,6 @@ InstanceDecl read_instance(const std::string& name, const toml::table& table, co
       inst.starts[k] = s;
     } else {
       inst.parameters[k] = read_value(value, file, "parameter '" + k + "' of '" + name + "'");
-      inst.parameters[k].where = location(key, file);
     }
   }
   return inst;

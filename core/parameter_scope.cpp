@@ -53,7 +53,7 @@ double ParameterScope::number(const std::string& name, const SourceLoc& used_at)
   evaluating_[name] = true;
   const ParameterScope* scope = nullptr;
   const WrittenValue& value = written(name, &scope);
-  double result = scope->evaluate(value, decl->unit, name);
+  double result = scope->evaluate(value, decl->unit, name, path_);
   evaluating_[name] = false;
   numbers_[name] = result;
   return result;
@@ -70,7 +70,8 @@ std::string ParameterScope::text(const std::string& name, const SourceLoc& used_
   return std::get<std::string>(value.value);
 }
 
-double ParameterScope::evaluate(const WrittenValue& value, const std::string& unit, const std::string& what) const {
+double ParameterScope::evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
+                                const std::string& owner) const {
   if (const double* d = std::get_if<double>(&value.value)) return *d;
   if (const bool* b = std::get_if<bool>(&value.value)) return *b ? 1.0 : 0.0;
   const std::string& text = std::get<std::string>(value.value);
@@ -89,7 +90,7 @@ double ParameterScope::evaluate(const WrittenValue& value, const std::string& un
   } catch (const InputError& e) {
     SourceLoc where = value.where;
     if (e.where().column > 0 && where.column > 0) where.column += e.where().column;  // past the opening quote
-    throw InputError(e.what(), where, path_);
+    throw InputError(e.what(), where, owner.empty() ? path_ : owner);
   }
 }
 

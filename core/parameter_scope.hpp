@@ -22,7 +22,9 @@ class ParameterScope {
   // A text parameter; base_dir (if given) receives the directory of the file it was written in.
   std::string text(const std::string& name, const SourceLoc& used_at, std::string* base_dir = nullptr) const;
   // Value of a written number/quantity/expression, in this scope, converted for `unit`.
-  double evaluate(const WrittenValue& value, const std::string& unit, const std::string& what) const;
+  // owner: the instance the value is for (messages name it); default this scope's.
+  double evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
+                  const std::string& owner = "") const;
   // Expands ${param} references to text parameters; base_dir as for text() (last one expanded).
   std::string expand(const std::string& text, const SourceLoc& where, std::string* base_dir = nullptr) const;
   const std::string& path() const { return path_; }

@@ -32,6 +32,7 @@ class Analyzer {
     build_graph();
     check_balance();
     reduce_index();
+    select_dummy_derivatives();
     order_and_solve();
     collect_constraints();
     collect_observables();
@@ -209,10 +210,98 @@ class Analyzer {
     for (const EquationInfo& e : rows_) layout_.differentiated += e.differentiated > 0 ? 1 : 0;
   }
 
+  // --- dummy derivatives (Mattsson and Soederlind 1993) ---
+  // Index reduction leaves, for each differentiated equation, a derivative in the system; keeping
+  // the original as well, and turning as many states into algebraic unknowns (with their
+  // derivatives as "dummy" algebraic unknowns), makes the constraint hold exactly instead of
+  // drifting at the integration tolerance: a speed source imposes its speed, a gear its ratio.
+  // The selection is static (fine for the constant-coefficient constraints of gears, sources and
+  // planetary sets); if it fails, the differentiated equations alone are integrated and the
+  // originals enforced at t0.
+  void select_dummy_derivatives() {
+    const int n_rows = static_cast<int>(rows_.size());
+    kept_row_.assign(n_rows, false);
+    for (int r = 0; r < n_rows; ++r) kept_row_[r] = result_.row_derivative[r] < 0;
+    dummy_col_.assign(graph_.cols, false);
+    final_matching_ = result_.matching;
+    if (layout_.differentiated == 0) return;
+
+    std::vector<int> anti_row(n_rows, -1), anti_col(graph_.cols, -1);
+    for (int r = 0; r < n_rows; ++r)
+      if (result_.row_derivative[r] >= 0) anti_row[result_.row_derivative[r]] = r;
+    for (int c = 0; c < graph_.cols; ++c)
+      if (result_.col_derivative[c] >= 0) anti_col[result_.col_derivative[c]] = c;
+    std::vector<bool> dummy(graph_.cols, false);
+    std::vector<int> level;
+    for (int r = 0; r < n_rows; ++r)
+      if (kept_row_[r] && rows_[r].differentiated > 0) level.push_back(r);
+    std::set<int> candidates;
+    for (int r : level)
+      for (int c : graph_.row_cols[r])
+        if (anti_col[c] >= 0 && result_.col_derivative[c] < 0) candidates.insert(c);
+    while (!level.empty()) {
+      std::vector<int> chosen;
+      if (!choose_dummies(level, candidates, anti_col, chosen)) return;
+      std::vector<int> next_level;
+      std::set<int> next_candidates;
+      for (int c : chosen) {
+        dummy[c] = true;
+        if (anti_col[anti_col[c]] >= 0) next_candidates.insert(anti_col[c]);
+      }
+      for (int r : level)
+        if (rows_[anti_row[r]].differentiated > 0) next_level.push_back(anti_row[r]);
+      level = std::move(next_level);
+      candidates = std::move(next_candidates);
+    }
+    const std::vector<bool> saved_dummy = dummy_col_;
+    dummy_col_ = dummy;
+    Matching m = maximum_matching(graph_, [&](int c) { return !is_state(var_of_col_[c]); });
+    if (m.size() != n_rows) {  // no perfect matching with these dummies: keep the integrated form
+      dummy_col_ = saved_dummy;
+      return;
+    }
+    kept_row_.assign(n_rows, true);
+    final_matching_ = std::move(m);
+  }
+
+  // Picks |level| derivative columns in which the level's equations are structurally regular,
+  // preferring derivatives of states whose start value nobody wrote (those states become algebraic).
+  bool choose_dummies(const std::vector<int>& level, const std::set<int>& candidates, const std::vector<int>& anti_col,
+                      std::vector<int>& chosen) const {
+    std::vector<int> local_to_col(candidates.begin(), candidates.end());
+    std::map<int, int> col_to_local;
+    for (int k = 0; k < static_cast<int>(local_to_col.size()); ++k) col_to_local[local_to_col[k]] = k;
+    BipartiteGraph g;
+    g.cols = static_cast<int>(local_to_col.size());
+    for (int r : level) {
+      std::vector<int> cols;
+      for (int c : graph_.row_cols[r])
+        if (auto it = col_to_local.find(c); it != col_to_local.end()) cols.push_back(it->second);
+      g.add_row(cols);
+    }
+    const auto tier = [&](int local) {
+      const FlatVariable& state = sys_.variables[var_of_col_[anti_col[local_to_col[local]]]];
+      return state.fixed ? 2 : (state.start_given ? 1 : 0);
+    };
+    Matching m;
+    m.resize(g.rows(), g.cols);
+    for (int r = 0; r < g.rows(); ++r) {
+      bool matched = false;
+      for (int allowed_tier = 0; allowed_tier <= 2 && !matched; ++allowed_tier)
+        matched = augment(g, m, r, [&](int c) { return tier(c) <= allowed_tier; }, nullptr, nullptr);
+      if (!matched) return false;
+    }
+    for (int r = 0; r < g.rows(); ++r) chosen.push_back(local_to_col[m.col_of_row(r)]);
+    return true;
+  }
+
   // --- BLT and causalization ---
+  // A state: a variable whose derivative is in the system and is not a dummy derivative.
   bool is_state(VarId v) const {
     const int c = v < col_of_var_.size() ? col_of_var_[v] : -1;
-    return c >= 0 && c < static_cast<int>(result_.col_derivative.size()) && result_.col_derivative[c] >= 0;
+    if (c < 0 || c >= static_cast<int>(result_.col_derivative.size())) return false;
+    const int d = result_.col_derivative[c];
+    return d >= 0 && !dummy_col_[d];
   }
 
   // The expression standing for der(x) in IDA's y' (a state's derivative that is itself a
@@ -229,7 +318,7 @@ class Analyzer {
   void order_and_solve() {
     // States: every variable whose derivative is in the final system.
     for (int c = 0; c < graph_.cols; ++c)
-      if (result_.col_derivative[c] >= 0) layout_.y_vars.push_back(var_of_col_[c]);
+      if (is_state(var_of_col_[c])) layout_.y_vars.push_back(var_of_col_[c]);
     std::sort(layout_.y_vars.begin(), layout_.y_vars.end());
     layout_.n_states = layout_.y_vars.size();
     for (VarId s : layout_.y_vars) layout_.yp_vars.push_back(derivative_slot(s));
@@ -247,7 +336,7 @@ class Analyzer {
     std::vector<int> final_rows;
     std::vector<int> index_of_row(rows_.size(), -1);
     for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
-      if (result_.row_derivative[r] < 0) {
+      if (kept_row_[r]) {
         index_of_row[r] = static_cast<int>(final_rows.size());
         final_rows.push_back(r);
       }
@@ -255,7 +344,7 @@ class Analyzer {
     for (std::size_t k = 0; k < final_rows.size(); ++k) {
       const int r = final_rows[k];
       for (int c : graph_.row_cols[r]) {
-        const int other = result_.matching.row_of_col(c);
+        const int other = final_matching_.row_of_col(c);
         if (other >= 0 && other != r && index_of_row[other] >= 0) depends[k].push_back(index_of_row[other]);
       }
     }
@@ -267,10 +356,12 @@ class Analyzer {
     for (const std::vector<int>& block : strongly_connected_components(depends)) {
       for (int k : block) {
         const int r = final_rows[k];
-        rows_[r].solves = var_of_col_[result_.matching.col_of_row(r)];
+        rows_[r].solves = var_of_col_[final_matching_.col_of_row(r)];
         rows_[r].expr = pool_.substitute(rows_[r].expr, resolved);
       }
-      if (block.size() == 1 && try_explicit(final_rows[block[0]])) continue;
+      if (block.size() == 1 && !slot_of_derivative.count(rows_[final_rows[block[0]]].solves) &&
+          try_explicit(final_rows[block[0]]))
+        continue;
       for (int k : block) add_residual(final_rows[k], slot_of_derivative);
     }
     for (const EquationInfo& e : rows_) layout_.equations.push_back(e);
@@ -279,7 +370,6 @@ class Analyzer {
   // An algebraic unknown that appears linearly with a constant coefficient is assigned, not iterated.
   bool try_explicit(int r) {
     const VarId v = rows_[r].solves;
-    if (sys_.variables[v].derivative_of != kNoVar) return false;
     auto lin = pool_.linear_in(rows_[r].expr, v);
     if (!lin || !pool_.is_constant(lin->first) || pool_.node(lin->first).value == 0.0) return false;
     solution_[v] = pool_.div(pool_.neg(lin->second), lin->first);
@@ -318,7 +408,7 @@ class Analyzer {
       return std::nullopt;
     };
     for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-      if (result_.row_derivative[r] < 0) continue;
+      if (kept_row_[r]) continue;
       layout_.equations[r].role = EquationRole::Constraint;
       layout_.constraints.push_back(pool_.substitute(rows_[r].expr, resolved));
       layout_.constraint_equation.push_back(r);
@@ -367,6 +457,9 @@ class Analyzer {
   std::vector<int> col_of_var_;
   std::vector<VarId> var_of_col_;
   PantelidesResult result_;
+  std::vector<bool> kept_row_;   // rows in the final system
+  std::vector<bool> dummy_col_;  // derivative columns turned into algebraic unknowns
+  Matching final_matching_;
   std::vector<ExprId> solution_;
 };
 

@@ -9,5 +9,6 @@ namespace lever::cli {
 std::function<int()> add_check(CLI::App& app);
 std::function<int()> add_simulate(CLI::App& app);
 std::function<int()> add_inspect(CLI::App& app);
+std::function<int()> add_components(CLI::App& app);
 
 }  // namespace lever::cli

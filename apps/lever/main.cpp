@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"lever: acausal component-graph modeling for electrified powertrains"};
   app.require_subcommand(1);
   std::map<const CLI::App*, std::function<int()>> actions;
-  for (auto add : {lever::cli::add_check, lever::cli::add_simulate, lever::cli::add_inspect}) {
+  for (auto add : {lever::cli::add_check, lever::cli::add_simulate, lever::cli::add_inspect, lever::cli::add_components}) {
     auto action = add(app);
     actions[app.get_subcommands({}).back()] = action;
   }
