@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/domains.hpp"
+#include "core/name_list.hpp"
 #include "core/lower.hpp"
 #include "core/parameter_scope.hpp"
 #include "core/parser.hpp"
@@ -45,13 +46,6 @@ class UnionFind {
  private:
   std::vector<int> parent_;
 };
-
-std::string join(const std::vector<std::string>& items, std::size_t max_items = 12) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
-  if (items.size() > max_items) out += ", ... (" + std::to_string(items.size()) + " in all)";
-  return out;
-}
 
 class Flattener {
  public:
@@ -117,7 +111,7 @@ class Flattener {
       std::vector<std::string> names;
       for (const auto& p : type.parameters) names.push_back(p.name);
       throw InputError("unknown parameter '" + name + "' of " + type.name +
-                           (names.empty() ? " (it has no parameters)" : " (parameters: " + join(names, 40) + ")"),
+                           (names.empty() ? " (it has no parameters)" : " (parameters: " + name_list(names, 40) + ")"),
                        value.where, path);
     }
     for (const auto& [name, start] : decl.starts)
@@ -275,7 +269,7 @@ class Flattener {
           name.find('.', inst.size() + 1) == std::string::npos)
         ports.push_back(name.substr(inst.size() + 1));
     throw InputError("no port '" + end.path.substr(dot + 1) + "'" +
-                         (ports.empty() ? "" : " (ports: " + join(ports, 40) + ")"),
+                         (ports.empty() ? "" : " (ports: " + name_list(ports, 40) + ")"),
                      end.where, inst);
   }
 
@@ -323,7 +317,7 @@ class Flattener {
     const Endpoint& first = endpoints_[members.front()];
     std::vector<std::string> names;
     for (int m : members) names.push_back(endpoints_[m].name);
-    const std::string label = net_name.empty() ? "connection " + join(names, 4) : "net " + net_name;
+    const std::string label = net_name.empty() ? "connection " + name_list(names, 4) : "net " + net_name;
     ExprPool& pool = sys_.pool;
     ExprId flow = pool.zero();
     std::string flow_text;
@@ -349,7 +343,7 @@ class Flattener {
     if (drivers.size() > 1) {
       std::vector<std::string> names;
       for (int d : drivers) names.push_back(endpoints_[d].name);
-      throw InputError("signal outputs connected together: " + join(names), where);
+      throw InputError("signal outputs connected together: " + name_list(names), where);
     }
     if (drivers.empty()) {
       if (sinks.empty()) return;
@@ -419,7 +413,7 @@ class Flattener {
       const auto& components = floating.begin()->second;
       std::vector<std::string> located;
       for (const auto& c : components) located.push_back(sys_.located(c));
-      throw InputError("missing electrical ground: the circuit of " + join(located) +
+      throw InputError("missing electrical ground: the circuit of " + name_list(located) +
                            " has no reference potential (connect a Ground to it)",
                        sys_.instance_where[components.front()], components.front());
     }

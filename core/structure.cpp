@@ -6,18 +6,12 @@
 
 #include "core/alias.hpp"
 #include "core/graph.hpp"
+#include "core/name_list.hpp"
 
 namespace lever {
 namespace {
 
 constexpr int kMaxDifferentiations = 8;
-
-std::string list_names(const std::vector<std::string>& items, std::size_t max_items = 10) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
-  if (items.size() > max_items) out += ", ... (" + std::to_string(items.size()) + " in all)";
-  return out;
-}
 
 class Analyzer {
  public:
@@ -107,7 +101,7 @@ class Analyzer {
         first = c;
       }
     }
-    message += "\n  components involved: " + list_names(located);
+    message += "\n  components involved: " + name_list(located);
     throw InputError(message, where, first);
   }
 
@@ -156,8 +150,8 @@ class Analyzer {
         add_owners(r, components);
       }
       for (int c : d.overdetermined_cols) vars.push_back(sys_.variables[base_var[c]].name);
-      message += "\n  over-determined: the equations\n    " + list_names(eqs, 8) + "\n  all constrain only " +
-                 (vars.empty() ? std::string("constants") : list_names(vars));
+      message += "\n  over-determined: the equations\n    " + name_list(eqs, 8) + "\n  all constrain only " +
+                 (vars.empty() ? std::string("constants") : name_list(vars));
     }
     if (!d.underdetermined_cols.empty()) {
       std::vector<std::string> vars;
@@ -165,7 +159,7 @@ class Analyzer {
         vars.push_back(sys_.variables[base_var[c]].name);
         components.insert(sys_.variables[base_var[c]].component);
       }
-      message += "\n  under-determined: no equation is left to determine " + list_names(vars);
+      message += "\n  under-determined: no equation is left to determine " + name_list(vars);
     }
     throw_with_components(message, components);
   }
@@ -202,9 +196,9 @@ class Analyzer {
       }
       for (int c : s.defect().overdetermined_cols)
         if (c < static_cast<int>(var_of_col_.size())) vars.push_back(sys_.variables[var_of_col_[c]].name);
-      throw_with_components("structurally singular system: the equations\n    " + list_names(eqs, 8) +
+      throw_with_components("structurally singular system: the equations\n    " + name_list(eqs, 8) +
                                 "\n  cannot all be satisfied by choosing " +
-                                (vars.empty() ? std::string("any unknown") : list_names(vars)),
+                                (vars.empty() ? std::string("any unknown") : name_list(vars)),
                             components);
     }
     for (const EquationInfo& e : rows_) layout_.differentiated += e.differentiated > 0 ? 1 : 0;
