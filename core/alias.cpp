@@ -62,8 +62,8 @@ struct AliasForm {
 std::optional<AliasForm> alias_form(ExprPool& pool, const FlatSystem& sys, ExprId r) {
   const std::vector<VarId> vars = pool.variables(r);
   if (vars.empty() || vars.size() > 2) return std::nullopt;
-  for (VarId v : vars)
-    if (sys.variables[v].derivative_of != kNoVar) return std::nullopt;  // derivatives follow their variable
+  for (VarId v : vars)  // derivatives follow their variable; pre(x) is an input, not an unknown
+    if (sys.variables[v].derivative_of != kNoVar || sys.variables[v].pre_of != kNoVar) return std::nullopt;
   AliasForm f;
   ExprId rest = r;
   double coef[2];
@@ -158,10 +158,11 @@ class AliasEliminator {
     if (sys_.variables[d].derivative != kNoVar) pin_derivatives(sys_.variables[d].derivative);
   }
 
-  // Keep the variable that carries more: a state over a non-state, a fixed start over a guess.
+  // Keep the variable that carries more: a discrete one (it stays discrete), a state over a
+  // non-state, a fixed start over a guess.
   int weight(VarId v) const {
     const FlatVariable& var = sys_.variables[v];
-    return (var.derivative != kNoVar ? 4 : 0) + (var.fixed ? 2 : 0) + (var.start_given ? 1 : 0);
+    return (var.discrete ? 8 : 0) + (var.derivative != kNoVar ? 4 : 0) + (var.fixed ? 2 : 0) + (var.start_given ? 1 : 0);
   }
 
   bool join(VarId x, double s, VarId y, const FlatEquation& eq) {

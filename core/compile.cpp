@@ -11,18 +11,34 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
   FlatVariable cj;
   cj.name = "$cj";
   cj_ = sys_.add_variable(std::move(cj));
+  ExprPool& pool = sys_.pool;
+  const std::vector<ExprId> residuals = freeze(layout.residuals);
+  const std::vector<ExprId> constraints = freeze(layout.constraints);
+  const std::vector<ExprId> updates = freeze(layout.discrete_updates);
+  frozen_value_of_ = freeze(layout.value_of);
+
+  // Inputs: y, the states' y', cj, then the event state (discrete values, pre() values, relations).
   inputs_ = layout.y_vars;
   inputs_.insert(inputs_.end(), layout.yp_vars.begin(), layout.yp_vars.end());
   inputs_.push_back(cj_);
-  packed_.resize(inputs_.size());
+  event_state_offset_ = inputs_.size();
+  inputs_.insert(inputs_.end(), layout.discrete_vars.begin(), layout.discrete_vars.end());
+  inputs_.insert(inputs_.end(), layout.pre_vars.begin(), layout.pre_vars.end());
+  std::vector<ExprId> crossings;
+  for (const Relation& r : relations_) {
+    inputs_.push_back(r.var);
+    crossings.push_back(r.crossing);
+  }
+  packed_.assign(inputs_.size(), 0.0);
   const auto tables = sys_.table_pointers();
-  ExprPool& pool = sys_.pool;
 
-  residual_tape_ = std::make_unique<Tape>(pool, inputs_, layout.residuals, tables);
+  residual_tape_ = std::make_unique<Tape>(pool, inputs_, residuals, tables);
+  crossing_tape_ = std::make_unique<Tape>(pool, inputs_, crossings, tables);
+  update_tape_ = std::make_unique<Tape>(pool, inputs_, updates, tables);
 
   // Jacobian entries dF_i/dy_j + cj*dF_i/dy'_j, sorted into compressed columns.
   std::vector<ExprId> partial_exprs;
-  residual_entries_ = partials(layout.residuals, partial_exprs);
+  residual_entries_ = partials(residuals, partial_exprs);
   std::map<std::pair<int, int>, ExprId> combined;  // (col, row) -> expression
   for (std::size_t k = 0; k < residual_entries_.size(); ++k) {
     const Entry& e = residual_entries_[k];
@@ -42,11 +58,33 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
   jacobian_tape_ = std::make_unique<Tape>(pool, inputs_, jac_exprs, tables);
   residual_jac_tape_ = std::make_unique<Tape>(pool, inputs_, partial_exprs, tables);
 
-  constraint_count_ = layout.constraints.size();
-  constraint_tape_ = std::make_unique<Tape>(pool, inputs_, layout.constraints, tables);
+  constraint_count_ = constraints.size();
+  constraint_tape_ = std::make_unique<Tape>(pool, inputs_, constraints, tables);
   std::vector<ExprId> constraint_partials;
-  constraint_entries_ = partials(layout.constraints, constraint_partials);
+  constraint_entries_ = partials(constraints, constraint_partials);
   constraint_jac_tape_ = std::make_unique<Tape>(pool, inputs_, constraint_partials, tables);
+}
+
+// Every relation (a < b, ...) is replaced by an input holding its value since the last event, and
+// gets the crossing function a - b for IDA's root finder (DESIGN.md, hybrid behaviour).
+std::vector<ExprId> CompiledDae::freeze(const std::vector<ExprId>& exprs) {
+  ExprPool& pool = sys_.pool;
+  std::vector<ExprId> out;
+  out.reserve(exprs.size());
+  for (ExprId e : exprs) {
+    out.push_back(pool.map_relations(e, [&](ExprId rel) -> std::optional<ExprId> {
+      if (auto it = relation_of_node_.find(rel); it != relation_of_node_.end()) return pool.variable(relations_[it->second].var);
+      const Node& n = pool.node(rel);
+      FlatVariable v;
+      v.name = "$relation" + std::to_string(relations_.size());
+      v.discrete = true;
+      const VarId var = sys_.add_variable(std::move(v));
+      relation_of_node_[rel] = relations_.size();
+      relations_.push_back({n.op, pool.sub(n.a, n.b), var, rel});
+      return pool.variable(var);
+    }));
+  }
+  return out;
 }
 
 std::vector<CompiledDae::Entry> CompiledDae::partials(const std::vector<ExprId>& exprs, std::vector<ExprId>& out) {
@@ -72,6 +110,36 @@ const double* CompiledDae::pack(const double* y, const double* yp, double cj) co
   std::memcpy(packed_.data() + n_, yp, n_states_ * sizeof(double));
   packed_[n_ + n_states_] = cj;
   return packed_.data();
+}
+
+std::span<double> CompiledDae::discrete_state() {
+  return {packed_.data() + event_state_offset_, layout_.discrete_vars.size()};
+}
+std::span<double> CompiledDae::pre_state() {
+  return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size(), layout_.pre_vars.size()};
+}
+std::span<double> CompiledDae::relation_state() {
+  return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size() + layout_.pre_vars.size(),
+          relations_.size()};
+}
+
+void CompiledDae::crossings(double t, const double* y, const double* yp, double* g) const {
+  if (!relations_.empty()) crossing_tape_->evaluate(t, pack(y, yp, 0.0), g);
+}
+
+void CompiledDae::discrete_update(double t, const double* y, const double* yp, double* values) const {
+  if (!layout_.discrete_vars.empty()) update_tape_->evaluate(t, pack(y, yp, 0.0), values);
+}
+
+bool CompiledDae::relation_holds(std::size_t k, double crossing) const {
+  switch (relations_[k].op) {
+    case Op::Lt: return crossing < 0;
+    case Op::Le: return crossing <= 0;
+    case Op::Gt: return crossing > 0;
+    case Op::Ge: return crossing >= 0;
+    case Op::Eq: return crossing == 0;
+    default: return crossing != 0;
+  }
 }
 
 void CompiledDae::residual(double t, const double* y, const double* yp, double* r) const {
@@ -100,7 +168,7 @@ CompiledDae::Outputs CompiledDae::outputs(const std::vector<VarId>& vars) const 
   out.count_ = vars.size();
   std::vector<ExprId> exprs;
   exprs.reserve(vars.size());
-  for (VarId v : vars) exprs.push_back(layout_.value_of[v]);
+  for (VarId v : vars) exprs.push_back(frozen_value_of_[v]);
   out.tape_ = std::make_unique<Tape>(sys_.pool, inputs_, exprs, sys_.table_pointers());
   return out;
 }

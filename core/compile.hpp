@@ -2,6 +2,8 @@
 // (analytic, dF/dy + cj*dF/dy'), the initialization constraints and the named outputs.
 #pragma once
 #include <memory>
+#include <span>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -60,10 +62,39 @@ class CompiledDae {
   };
   Outputs outputs(const std::vector<VarId>& vars) const;
 
+  // --- hybrid behaviour ---
+  // The event state every evaluation reads: discrete variables (layout order), their pre()
+  // values, and the value (0/1) of each relation, all held between events. Writable views.
+  std::span<double> discrete_state();
+  std::span<double> pre_state();
+  std::span<double> relation_state();
+  std::size_t relation_count() const { return relations_.size(); }
+  // Crossing functions g_k = a - b of the relations, for the root finder.
+  void crossings(double t, const double* y, const double* yp, double* g) const;
+  // Whether relation k holds for a crossing value g (ties resolved by the caller at a root).
+  bool relation_holds(std::size_t k, double crossing) const;
+  Op relation_op(std::size_t k) const { return relations_[k].op; }
+  // The printed relation, for messages (e.g. chattering).
+  ExprId relation_expression(std::size_t k) const { return relations_[k].node; }
+  // New values of the discrete variables from the current state (one pass of event iteration).
+  void discrete_update(double t, const double* y, const double* yp, double* values) const;
+
  private:
   // Lays out y, the state part of y' and cj as one tape input vector.
   const double* pack(const double* y, const double* yp, double cj) const;
   std::vector<Entry> partials(const std::vector<ExprId>& exprs, std::vector<ExprId>& out);
+  std::vector<ExprId> freeze(const std::vector<ExprId>& exprs);
+
+  struct Relation {
+    Op op;
+    ExprId crossing;  // a - b
+    VarId var;        // the held value
+    ExprId node;      // the relation as written (with frozen operands)
+  };
+  std::vector<Relation> relations_;
+  std::unordered_map<ExprId, std::size_t> relation_of_node_;
+  std::vector<ExprId> frozen_value_of_;
+  std::size_t event_state_offset_ = 0;
 
   FlatSystem& sys_;
   const DaeLayout& layout_;
@@ -71,7 +102,8 @@ class CompiledDae {
   std::vector<VarId> inputs_;  // y vars, state y' vars, cj
   VarId cj_ = kNoVar;
   SparsePattern pattern_;
-  std::unique_ptr<Tape> residual_tape_, jacobian_tape_, constraint_tape_, constraint_jac_tape_, residual_jac_tape_;
+  std::unique_ptr<Tape> residual_tape_, jacobian_tape_, constraint_tape_, constraint_jac_tape_, residual_jac_tape_,
+      crossing_tape_, update_tape_;
   std::vector<Entry> constraint_entries_, residual_entries_;
   mutable std::vector<double> packed_;
 };

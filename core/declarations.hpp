@@ -37,6 +37,7 @@ struct VariableDecl {
   std::string name;
   std::optional<WrittenValue> start;
   bool fixed = false;
+  bool discrete = false;  // changes only at events; its start is its initial value
   std::string unit;
   std::string doc;
   SourceLoc where;

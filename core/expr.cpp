@@ -495,16 +495,16 @@ ExprId ExprPool::time_derivative(ExprId e, const std::function<ExprId(VarId)>& d
   return memo.at(e);
 }
 
-ExprId ExprPool::substitute(ExprId e, const std::function<std::optional<ExprId>(VarId)>& replace) {
+// Post-order rebuild of e: children first, then finish(original node, node rebuilt from the
+// rewritten children) gives the node's result. Memoized within one call.
+ExprId ExprPool::rewrite(ExprId e, const std::function<ExprId(ExprId original, ExprId rebuilt)>& finish) {
   std::unordered_map<ExprId, ExprId> memo;
   walk_post_order(
       *this, e, [&](ExprId n) { return memo.contains(n); },
       [&](ExprId n) {
         const Node x = nodes_[n];
-        ExprId result = n;
-        if (x.op == Op::Var) {
-          if (auto replacement = replace(x.aux)) result = *replacement;
-        } else if (operand_count(x.op) > 0) {
+        ExprId rebuilt = n;
+        if (operand_count(x.op) > 0) {
           ExprId kids[3] = {0, 0, 0};
           const int count = children(n, kids);
           bool changed = false;
@@ -513,11 +513,26 @@ ExprId ExprPool::substitute(ExprId e, const std::function<std::optional<ExprId>(
             changed = changed || kid != kids[i];
             kids[i] = kid;
           }
-          if (changed) result = rebuild(x, kids[0], kids[1], kids[2]);
+          if (changed) rebuilt = rebuild(x, kids[0], kids[1], kids[2]);
         }
-        memo.emplace(n, result);
+        memo.emplace(n, finish(n, rebuilt));
       });
   return memo.at(e);
+}
+
+ExprId ExprPool::substitute(ExprId e, const std::function<std::optional<ExprId>(VarId)>& replace) {
+  return rewrite(e, [&](ExprId original, ExprId rebuilt) {
+    if (nodes_[original].op != Op::Var) return rebuilt;
+    return replace(nodes_[original].aux).value_or(rebuilt);
+  });
+}
+
+ExprId ExprPool::map_relations(ExprId e, const std::function<std::optional<ExprId>(ExprId)>& replace) {
+  return rewrite(e, [&](ExprId, ExprId rebuilt) {
+    const Op op = nodes_[rebuilt].op;
+    if (op < Op::Lt || op > Op::Ne) return rebuilt;
+    return replace(rebuilt).value_or(rebuilt);
+  });
 }
 
 // Structural, not via derivative(): d/dv of floor(v) or (v > 0) is 0, which would wrongly make

@@ -108,6 +108,9 @@ class ExprPool {
   ExprId time_derivative(ExprId e, const std::function<ExprId(VarId)>& der_of);
   // Replace variables: replace(v) returns the new expression for v, or nullopt to keep v.
   ExprId substitute(ExprId e, const std::function<std::optional<ExprId>(VarId)>& replace);
+  // Replace relation nodes (after their operands were rewritten): replace(r) returns the new
+  // expression for relation r, or nullopt to keep it. Used to freeze relations between events.
+  ExprId map_relations(ExprId e, const std::function<std::optional<ExprId>(ExprId)>& replace);
   // If e is affine in v with a coefficient free of v, returns {coefficient, rest} with e = coef*v + rest.
   std::optional<std::pair<ExprId, ExprId>> linear_in(ExprId e, VarId v);
 
@@ -119,6 +122,7 @@ class ExprPool {
 
  private:
   ExprId intern(const Node& n);
+  ExprId rewrite(ExprId e, const std::function<ExprId(ExprId original, ExprId rebuilt)>& finish);
   bool negative_multiple(ExprId e) const;
   // The constant value of n if all its operands are constants and n can be folded.
   std::optional<ExprId> fold(const Node& n);

@@ -21,6 +21,19 @@ VarId FlatSystem::derivative(VarId x) {
   return id;
 }
 
+VarId FlatSystem::pre(VarId x) {
+  if (variables[x].pre != kNoVar) return variables[x].pre;
+  FlatVariable p;
+  p.name = "$pre(" + variables[x].name + ")";
+  p.component = variables[x].component;
+  p.where = variables[x].where;
+  p.pre_of = x;
+  p.discrete = true;
+  const VarId id = add_variable(std::move(p));
+  variables[x].pre = id;
+  return id;
+}
+
 std::string FlatSystem::located(const std::string& instance) const {
   auto it = instance_where.find(instance);
   if (it == instance_where.end() || it->second.file.empty()) return instance;

@@ -23,6 +23,9 @@ struct FlatVariable {
   bool start_given = false;  // start was written (type or netlist), not the default 0
   VarId derivative = kNoVar;     // der(this), if it exists
   VarId derivative_of = kNoVar;  // for der(x): x
+  bool discrete = false;         // piecewise constant: changes only at events
+  VarId pre = kNoVar;            // pre(this), if used
+  VarId pre_of = kNoVar;         // for pre(x): x
   SourceLoc where;
 };
 
@@ -55,6 +58,8 @@ struct FlatSystem {
   }
   // The derivative variable der(x), created on first use.
   VarId derivative(VarId x);
+  // The value of discrete x before the current event, pre(x), created on first use.
+  VarId pre(VarId x);
   std::string describe(VarId v) const { return variables[v].name; }
   // "name (file:line)" for messages; the bare name when the instance is unknown.
   std::string located(const std::string& instance) const;

@@ -160,6 +160,7 @@ class Flattener {
     const VarId v = new_variable(path + "." + decl.name, path, decl.unit, decl.where);
     FlatVariable& var = sys_.variables[v];
     var.fixed = decl.fixed;
+    var.discrete = decl.discrete;
     if (decl.start) {
       var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
       var.start_given = true;
@@ -223,6 +224,12 @@ class Flattener {
       throw InputError("unknown name '" + name + "' in an equation of " + type.name, SourceLoc{"", 0, column});
     };
     ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(x)); };
+    ctx.resolve_pre = [&](const std::string& name, int column) -> ExprId {
+      const VarId v = sys_.find(path + "." + name);
+      if (v == kNoVar || !sys_.variables[v].discrete)
+        throw InputError("pre(" + name + ") needs a discrete variable of " + type.name, SourceLoc{"", 0, column});
+      return sys_.pool.variable(sys_.pre(v));
+    };
     ctx.resolve_table = [&](const std::string& name, int column) -> std::uint32_t {
       auto it = tables.find(name);
       if (it == tables.end()) throw InputError("unknown table '" + name + "' in " + type.name, SourceLoc{"", 0, column});

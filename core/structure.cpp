@@ -28,6 +28,7 @@ class Analyzer {
     reduce_index();
     select_dummy_derivatives();
     order_and_solve();
+    solve_discrete();
     collect_constraints();
     collect_observables();
     collect_fixed_initial_values();
@@ -45,9 +46,13 @@ class Analyzer {
     return col_of_var_[v];
   }
 
+  // pre(x) is an input of the system, not an unknown: no column.
+  bool is_input(VarId v) const { return sys_.variables[v].pre_of != kNoVar; }
+
   std::vector<int> incidence(ExprId e) {
     std::vector<int> cols;
-    for (VarId v : pool_.variables(e)) cols.push_back(column(v));
+    for (VarId v : pool_.variables(e))
+      if (!is_input(v)) cols.push_back(column(v));
     return cols;
   }
 
@@ -162,6 +167,49 @@ class Analyzer {
       message += "\n  under-determined: no equation is left to determine " + name_list(vars);
     }
     throw_with_components(message, components);
+  }
+
+  // --- discrete variables ---
+  // A discrete variable is an unknown like any other for matching; the equation the matching
+  // gives it is evaluated only at events, and everywhere else the variable is an input of the
+  // continuous system, held since the last event.
+  // Discrete equations solved for their variable, in dependency order, in terms of the solver's
+  // variables, pre() values and the discrete variables (as they were before this update).
+  void solve_discrete() {
+    if (discrete_rows_.empty()) return;
+    std::map<VarId, int> row_of;
+    for (int k = 0; k < static_cast<int>(discrete_rows_.size()); ++k) row_of[discrete_rows_[k].solves] = k;
+    std::vector<std::vector<int>> depends(discrete_rows_.size());
+    for (int k = 0; k < static_cast<int>(discrete_rows_.size()); ++k)
+      for (VarId v : pool_.variables(discrete_rows_[k].expr))
+        if (auto it = row_of.find(v); it != row_of.end() && it->second != k) depends[k].push_back(it->second);
+    std::map<VarId, ExprId> solved;
+    const auto resolved = [&](VarId v) -> std::optional<ExprId> {
+      if (auto it = solved.find(v); it != solved.end()) return it->second;
+      if (v < solution_.size() && solution_[v] != kNoExpr) return solution_[v];
+      return std::nullopt;
+    };
+    for (const std::vector<int>& block : strongly_connected_components(depends)) {
+      const EquationInfo& e = discrete_rows_[block[0]];
+      if (block.size() > 1)
+        throw InputError("discrete variables defined in a loop: '" + sys_.variables[e.solves].name +
+                             "' depends on itself through other discrete variables (use pre())",
+                         e.where, e.component);
+      const ExprId expr = pool_.substitute(e.expr, resolved);
+      auto lin = pool_.linear_in(expr, e.solves);
+      if (!lin || !pool_.is_constant(lin->first) || pool_.node(lin->first).value == 0.0)
+        throw InputError("the discrete variable '" + sys_.variables[e.solves].name +
+                             "' must be given explicitly by its equation (x = ...)",
+                         e.where, e.component);
+      const ExprId value = pool_.div(pool_.neg(lin->second), lin->first);
+      solved[e.solves] = value;
+      layout_.discrete_vars.push_back(e.solves);
+      layout_.discrete_updates.push_back(value);
+      layout_.equations.push_back(e);
+      layout_.equations.back().expr = expr;
+    }
+    for (VarId v = 0; v < sys_.variables.size(); ++v)
+      if (sys_.variables[v].pre_of != kNoVar) layout_.pre_vars.push_back(v);
   }
 
   void reduce_index() {
@@ -329,11 +377,18 @@ class Analyzer {
     // Final rows, and the dependency of each on the rows that determine its other unknowns.
     std::vector<int> final_rows;
     std::vector<int> index_of_row(rows_.size(), -1);
-    for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
-      if (kept_row_[r]) {
-        index_of_row[r] = static_cast<int>(final_rows.size());
-        final_rows.push_back(r);
+    for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+      if (!kept_row_[r]) continue;
+      const VarId solves = var_of_col_[final_matching_.col_of_row(r)];
+      if (sys_.variables[solves].discrete) {  // evaluated at events; an input everywhere else
+        discrete_rows_.push_back(rows_[r]);
+        discrete_rows_.back().solves = solves;
+        discrete_rows_.back().role = EquationRole::Discrete;
+        continue;
       }
+      index_of_row[r] = static_cast<int>(final_rows.size());
+      final_rows.push_back(r);
+    }
     std::vector<std::vector<int>> depends(final_rows.size());
     for (std::size_t k = 0; k < final_rows.size(); ++k) {
       const int r = final_rows[k];
@@ -451,6 +506,7 @@ class Analyzer {
   std::vector<int> col_of_var_;
   std::vector<VarId> var_of_col_;
   PantelidesResult result_;
+  std::vector<EquationInfo> discrete_rows_;
   std::vector<bool> kept_row_;   // rows in the final system
   std::vector<bool> dummy_col_;  // derivative columns turned into algebraic unknowns
   Matching final_matching_;

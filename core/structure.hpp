@@ -16,6 +16,7 @@ enum class EquationRole {
   Explicit,    // solved for one unknown, computed outside the solver
   Residual,    // part of F(t, y, y') = 0
   Constraint,  // differentiated by index reduction: holds at t0 (initialization), its derivative is integrated
+  Discrete,    // defines a discrete variable; evaluated at events only
 };
 
 struct EquationInfo {
@@ -39,6 +40,11 @@ struct DaeLayout {
   std::vector<ExprId> constraints;        // index-reduction constraints, in y/y' variables
   std::vector<int> constraint_equation;  // -1: a fixed start value of an algebraic variable
   std::vector<VarId> fixed_algebraic;     // those variables, in order
+  // Discrete variables in update order, each with its new value at an event (in y, y', pre(),
+  // discrete variables and relations); pre() inputs.
+  std::vector<VarId> discrete_vars;
+  std::vector<ExprId> discrete_updates;
+  std::vector<VarId> pre_vars;
   std::vector<ExprId> value_of;           // per flat variable: its value in y/y' variables and time
   std::vector<bool> observable;           // per flat variable: a named result (not a derivative/internal)
   std::vector<EquationInfo> equations;    // the flattened, simplified system for `lever inspect`

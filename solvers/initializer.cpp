@@ -17,15 +17,21 @@ constexpr double kTolerance = 1e-10;
 // algebraics; n + i is the value y[i] of state i (only unknown when released).
 class InitSystem {
  public:
-  InitSystem(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0)
+  // at_event: the states are known (they are continuous across an event); only the algebraic
+  // unknowns and the derivatives are solved for, and start-time conditions do not apply.
+  InitSystem(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0, bool at_event)
       : dae_(dae), sys_(sys), layout_(layout), t0_(t0), n_(dae.size()), ns_(dae.states()),
-        m_(dae.constraint_count()) {}
+        m_(at_event ? 0 : dae.constraint_count()) {}
 
   InitialValues solve() {
     InitialValues out;
     out.y.resize(n_);
     out.yp.assign(ns_, 0.0);
     for (std::size_t i = 0; i < n_; ++i) out.y[i] = sys_.variables[layout_.y_vars[i]].start;
+    return solve_from(std::move(out));
+  }
+
+  InitialValues solve_from(InitialValues out) {
     choose_unknowns();
     for (int c : unknown_cols_)
       if (c >= static_cast<int>(n_)) out.released.push_back(layout_.y_vars[c - n_]);
@@ -65,7 +71,8 @@ class InitSystem {
     g.cols = static_cast<int>(n_ + ns_);
     g.row_cols.resize(n_ + m_);
     for (const auto& e : dae_.residual_jacobian_entries()) g.row_cols[e.row].push_back(column(e));
-    for (const auto& e : dae_.constraint_jacobian_entries()) g.row_cols[n_ + e.row].push_back(column(e));
+    if (m_)
+      for (const auto& e : dae_.constraint_jacobian_entries()) g.row_cols[n_ + e.row].push_back(column(e));
     for (auto& cols : g.row_cols) {
       std::sort(cols.begin(), cols.end());
       cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
@@ -123,7 +130,7 @@ class InitSystem {
       dae_.residual_jacobian(t0_, y.data(), yp.data(), res_values.data());
       dae_.constraint_jacobian(t0_, y.data(), yp.data(), con_values.data());
       add_entries(dae_.residual_jacobian_entries(), res_values, 0, triplets);
-      add_entries(dae_.constraint_jacobian_entries(), con_values, static_cast<int>(n_), triplets);
+      if (m_) add_entries(dae_.constraint_jacobian_entries(), con_values, static_cast<int>(n_), triplets);
       Eigen::SparseMatrix<double> jac(size, size);
       jac.setFromTriplets(triplets.begin(), triplets.end());
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
@@ -203,7 +210,17 @@ class InitSystem {
 }  // namespace
 
 InitialValues initialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0) {
-  return InitSystem(dae, sys, layout, t0).solve();
+  return InitSystem(dae, sys, layout, t0, false).solve();
+}
+
+void reinitialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t,
+                  std::vector<double>& y, std::vector<double>& yp) {
+  InitialValues guess;
+  guess.y = y;
+  guess.yp.assign(yp.begin(), yp.begin() + static_cast<std::ptrdiff_t>(dae.states()));
+  InitialValues out = InitSystem(dae, sys, layout, t, true).solve_from(std::move(guess));
+  y = std::move(out.y);
+  std::copy(out.yp.begin(), out.yp.end(), yp.begin());
 }
 
 }  // namespace lever

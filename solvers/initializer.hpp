@@ -25,4 +25,9 @@ struct InitialValues {
 // SolverError when Newton does not converge (naming the worst equations).
 InitialValues initialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0);
 
+// After an event: keeps the states of y, solves the algebraic part of y and the derivatives y'
+// (y' has size dae.size(); only its first dae.states() entries are used) from the current guess.
+void reinitialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t,
+                  std::vector<double>& y, std::vector<double>& yp);
+
 }  // namespace lever

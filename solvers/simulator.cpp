@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "solvers/events.hpp"
 #include "solvers/initializer.hpp"
 
 namespace lever {
@@ -77,6 +78,11 @@ int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNM
   return 0;
 }
 
+int crossing_fn(realtype t, N_Vector y, N_Vector yp, realtype* g, void* data) {
+  static_cast<IdaRun*>(data)->dae->crossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+  return 0;
+}
+
 void error_handler(int, const char*, const char*, char* message, void* data) {
   static_cast<IdaRun*>(data)->last_message = message;
 }
@@ -122,7 +128,7 @@ std::string failure_report(IdaRun& run, const DaeLayout& layout, const FlatSyste
 
 }  // namespace
 
-Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
+Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
                  const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats) {
   Results results;
   for (VarId v : outputs) {
@@ -131,11 +137,14 @@ Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout&
   }
   const CompiledDae::Outputs sampler = dae.outputs(outputs);
   const std::vector<double> times = output_times(options);
+  EventHandler events(dae, sys, layout);
+  events.prepare_start(options.start_time);
   InitialValues init = initialize(dae, sys, layout, options.start_time);
   const std::size_t n = dae.size(), ns = dae.states();
   std::vector<double> row(outputs.size());
   std::vector<double> full_yp(n, 0.0);
   std::copy(init.yp.begin(), init.yp.end(), full_yp.begin());
+  if (events.any()) events.iterate(options.start_time, init.y, full_yp, nullptr);
   sampler.evaluate(options.start_time, init.y.data(), full_yp.data(), row.data());
   results.append_row(options.start_time, row);
   if (stats) {
@@ -191,13 +200,27 @@ Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout&
   if (!run.matrix || !run.solver) throw SolverError("could not create the linear solver");
   check(IDASetLinearSolver(run.mem, run.solver, run.matrix), "IDASetLinearSolver");
   check(IDASetJacFn(run.mem, jacobian_fn), "IDASetJacFn");
+  const int n_relations = static_cast<int>(dae.relation_count());
+  if (n_relations) check(IDARootInit(run.mem, n_relations, crossing_fn), "IDARootInit");
+  std::vector<int> crossed(n_relations);
+  std::vector<double> y(n), yp(n);
 
   for (std::size_t k = 1; k < times.size(); ++k) {
     double t_reached = 0;
-    const int flag = IDASolve(run.mem, times[k], &t_reached, run.y, run.yp, IDA_NORMAL);
+    int flag = IDA_SUCCESS;
+    while ((flag = IDASolve(run.mem, times[k], &t_reached, run.y, run.yp, IDA_NORMAL)) == IDA_ROOT_RETURN) {
+      IDAGetRootInfo(run.mem, crossed.data());
+      std::copy_n(N_VGetArrayPointer(run.y), n, y.begin());
+      std::copy_n(N_VGetArrayPointer(run.yp), n, yp.begin());
+      events.iterate(t_reached, y, yp, crossed.data());
+      std::copy_n(y.begin(), n, N_VGetArrayPointer(run.y));
+      std::copy_n(yp.begin(), n, N_VGetArrayPointer(run.yp));
+      check(IDAReInit(run.mem, t_reached, run.y, run.yp), "IDAReInit");
+      if (t_reached >= times[k]) break;
+    }
     if (flag < 0) throw SolverError(failure_report(run, layout, sys, flag));
     sampler.evaluate(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row.data());
-    results.append_row(t_reached, row);
+    results.append_row(times[k], row);
   }
   if (stats) {
     IDAGetNumSteps(run.mem, &stats->steps);
@@ -208,6 +231,7 @@ Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout&
     IDAGetNumNonlinSolvIters(run.mem, &stats->nonlinear_iterations);
     IDAGetNumNonlinSolvConvFails(run.mem, &stats->nonlinear_failures);
     stats->linear_solver = run.dense ? "dense LU" : "KLU";
+    stats->events = events.events();
   }
   return results;
 }

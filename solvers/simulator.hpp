@@ -31,6 +31,7 @@ struct SolverStats {
   long nonlinear_iterations = 0;
   long nonlinear_failures = 0;
   int initialization_iterations = 0;
+  long events = 0;  // event iterations run (the start counts as one when the model has events)
   std::size_t size = 0;
   std::size_t jacobian_nonzeros = 0;
   std::string linear_solver;
@@ -42,7 +43,7 @@ inline constexpr std::size_t kDenseLimit = 16;
 // Integrates from consistent initial values and samples `outputs` (flat variables) at every
 // output time. Throws SolverError naming the time, step size and the variables with the
 // largest error contributions when IDA fails.
-Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
+Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
                  const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats = nullptr);
 
 }  // namespace lever

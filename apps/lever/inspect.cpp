@@ -11,6 +11,7 @@ const char* role_name(EquationRole role) {
     case EquationRole::Explicit: return "explicit";
     case EquationRole::Residual: return "residual";
     case EquationRole::Constraint: return "constraint";
+    case EquationRole::Discrete: return "discrete";
   }
   return "";
 }

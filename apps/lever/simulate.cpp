@@ -79,6 +79,7 @@ std::function<int()> add_simulate(CLI::App& app) {
                 << "  error test failures   " << stats.error_test_failures << "\n"
                 << "  newton iterations     " << stats.nonlinear_iterations << " (" << stats.nonlinear_failures
                 << " failures)\n"
+                << "  events                " << stats.events << "\n"
                 << "  init newton iterations " << stats.initialization_iterations << "\n"
                 << "  compile time          " << ms(start, compiled) << " ms\n"
                 << "  simulate time         " << ms(compiled, solved) << " ms\n";

@@ -1,0 +1,39 @@
+// Event handling: relations held between events, discrete variables updated at them.
+//
+// At an event (a relation's crossing function hit zero, or the start), relations take their new
+// values, the discrete equations are evaluated with pre() set to the values before, the
+// continuous algebraic unknowns are re-solved, and this repeats until nothing changes (event
+// iteration). A relation that keeps flipping at one instant is chattering: reported by name.
+#pragma once
+#include <vector>
+
+#include "core/compile.hpp"
+#include "core/flat_system.hpp"
+#include "core/structure.hpp"
+
+namespace lever {
+
+class EventHandler {
+ public:
+  EventHandler(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout);
+
+  bool any() const { return dae_.relation_count() > 0 || !layout_.discrete_vars.empty(); }
+  // Discrete variables and pre() at their start values, relations evaluated at the start values.
+  void prepare_start(double t0);
+  // Event iteration at t. crossed[k] (may be null) is +1/-1 if relation k's crossing function
+  // rose/fell through zero at t; its new value follows that direction. y, yp (both size
+  // dae.size()) are updated to a consistent point. Returns the number of iterations.
+  int iterate(double t, std::vector<double>& y, std::vector<double>& yp, const int* crossed);
+  long events() const { return events_; }
+
+ private:
+  void update_pre(double t, const std::vector<double>& y, const std::vector<double>& yp);
+
+  CompiledDae& dae_;
+  const FlatSystem& sys_;
+  const DaeLayout& layout_;
+  CompiledDae::Outputs pre_sources_;  // the variables pre() refers to
+  long events_ = 0;
+};
+
+}  // namespace lever

@@ -1,0 +1,74 @@
+// Events: relations held between zero crossings, discrete variables with pre(), time events.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/model.hpp"
+#include "solvers/simulator.hpp"
+
+namespace lever {
+namespace {
+
+struct EventRun {
+  std::unique_ptr<Model> model;
+  Results results;
+  SolverStats stats;
+  std::size_t column(const std::string& name) const {
+    for (std::size_t s = 0; s < results.names.size(); ++s)
+      if (results.names[s] == name) return s;
+    ADD_FAILURE() << "no signal " << name;
+    return 0;
+  }
+};
+
+EventRun run(const std::string& netlist) {
+  EventRun r;
+  r.model = load_model(std::string(LEVER_SOURCE_DIR) + "/tests/models/" + netlist);
+  const Settings& s = r.model->netlist.settings;
+  SimulationOptions options{s.start_time, s.stop_time, s.interval, s.rtol, s.atol};
+  r.results = simulate(*r.model->dae, r.model->system, r.model->layout, options, r.model->observable_variables(),
+                       &r.stats);
+  return r;
+}
+
+TEST(Events, ThermostatSwitchesAtTheAnalyticTimes) {
+  EventRun r = run("thermostat.toml");
+  const double C = 1000, G = 10, P = 500, Ta = 293.15, low = 300, high = 310, T0 = 320;
+  const double tau = C / G, T_inf = Ta + P / G;
+  // Cooling from T0 to T_low, then heating from T_low to T_high, then cooling to T_low again.
+  const double t_on = tau * std::log((T0 - Ta) / (low - Ta));
+  const double t_off = t_on + tau * std::log((T_inf - low) / (T_inf - high));
+  const double t_on2 = t_off + tau * std::log((high - Ta) / (low - Ta));
+  const auto analytic = [&](double t) {
+    if (t < t_on) return Ta + (T0 - Ta) * std::exp(-t / tau);
+    if (t < t_off) return T_inf + (low - T_inf) * std::exp(-(t - t_on) / tau);
+    if (t < t_on2) return Ta + (high - Ta) * std::exp(-(t - t_off) / tau);
+    return T_inf + (low - T_inf) * std::exp(-(t - t_on2) / tau);
+  };
+  const double t_end = t_on2 + 20;  // before the next switch-off, at t_on2 + (t_off - t_on)
+  ASSERT_LT(t_end, 600.0);
+  const std::size_t T = r.column("room.T"), on = r.column("room.on");
+  for (std::size_t k = 0; k < r.results.rows(); ++k) {
+    const double t = r.results.time[k];
+    if (t > t_end) break;
+    EXPECT_NEAR(r.results.at(k, T), analytic(t), 1e-4) << "t = " << t;
+    const bool heating = (t > t_on && t < t_off) || t > t_on2;
+    if (std::abs(t - t_on) > 0.5 && std::abs(t - t_off) > 0.5 && std::abs(t - t_on2) > 0.5)
+      EXPECT_EQ(r.results.at(k, on), heating ? 1.0 : 0.0) << "t = " << t;
+  }
+  EXPECT_GE(r.stats.events, 3);
+}
+
+TEST(Events, StepIsATimeEventNotASmearedDiscontinuity) {
+  EventRun r = run("step_rc.toml");
+  const double V = 2.0, RC = 0.1, t0 = 0.3;
+  const std::size_t v = r.column("C1.v");
+  for (std::size_t k = 0; k < r.results.rows(); ++k) {
+    const double t = r.results.time[k];
+    const double expected = t <= t0 ? 0.0 : V * (1 - std::exp(-(t - t0) / RC));
+    EXPECT_NEAR(r.results.at(k, v), expected, 1e-6) << "t = " << t;
+  }
+}
+
+}  // namespace
+}  // namespace lever
