@@ -14,12 +14,14 @@ struct Canonical {
 
 class AliasSets {
  public:
-  explicit AliasSets(std::size_t n) : parent_(n, kNoVar), sign_(n, 1.0), pinned_(n, false), value_(n, 0.0) {}
+  explicit AliasSets(std::size_t n)
+      : parent_(n, kNoVar), sign_(n, 1.0), pinned_(n, false), value_(n, 0.0), size_(n, 1) {}
   void grow(std::size_t n) {
     parent_.resize(n, kNoVar);
     sign_.resize(n, 1.0);
     pinned_.resize(n, false);
     value_.resize(n, 0.0);
+    size_.resize(n, 1);
   }
 
   Canonical find(VarId v) {
@@ -29,17 +31,25 @@ class AliasSets {
       sign *= sign_[r];
       r = parent_[r];
     }
-    if (r != v) {  // path compression
-      parent_[v] = r;
-      sign_[v] = sign;
+    // Full path compression: every variable on the way now points at the root directly.
+    double remaining = sign;
+    for (VarId x = v; parent_[x] != kNoVar;) {
+      const VarId next = parent_[x];
+      const double step = sign_[x];
+      parent_[x] = r;
+      sign_[x] = remaining;
+      remaining /= step;  // signs are +-1
+      x = next;
     }
     return {r, sign};
   }
+  std::size_t size(VarId root) const { return size_[root]; }
   bool pinned(VarId root) const { return pinned_[root]; }
   double value(VarId root) const { return value_[root]; }
   void link(VarId root, double sign, VarId onto) {  // root = sign * onto
     parent_[root] = onto;
     sign_[root] = sign;
+    size_[onto] += size_[root];
   }
   void pin(VarId root, double value) {
     pinned_[root] = true;
@@ -51,6 +61,7 @@ class AliasSets {
   std::vector<double> sign_;
   std::vector<bool> pinned_;
   std::vector<double> value_;
+  std::vector<std::size_t> size_;  // class size, at roots
 };
 
 // Variables appear in an alias equation as c1*x + c2*y + k with |c1| = |c2| = 1, or c*x + k.
@@ -63,7 +74,7 @@ std::optional<AliasForm> alias_form(ExprPool& pool, const FlatSystem& sys, ExprI
   const std::vector<VarId> vars = pool.variables(r);
   if (vars.empty() || vars.size() > 2) return std::nullopt;
   for (VarId v : vars)  // derivatives follow their variable; pre(x) is an input, not an unknown
-    if (sys.variables[v].derivative_of != kNoVar || sys.variables[v].pre_of != kNoVar) return std::nullopt;
+    if (sys.variables[v].derivative_of != kNoVar || sys.variables[v].input) return std::nullopt;
   AliasForm f;
   ExprId rest = r;
   double coef[2];
@@ -184,15 +195,21 @@ class AliasEliminator {
     const double t = s * cy.sign / cx.sign;
     VarId keep = cy.root, drop = cx.root;
     double drop_sign = t;  // drop = drop_sign * keep
-    if (weight(cx.root) > weight(cy.root)) {
+    // Keep the weightier variable; between equals keep the bigger class (union by size keeps
+    // finds short and members lists moving small into large).
+    const int wx = weight(cx.root), wy = weight(cy.root);
+    if (wx > wy || (wx == wy && sets_.size(cx.root) > sets_.size(cy.root))) {
       std::swap(keep, drop);
       drop_sign = 1.0 / t;
     }
     merge_start(drop, drop_sign, keep, eq);
     sets_.link(drop, drop_sign, keep);
     record(drop);
-    members_[keep].insert(members_[keep].end(), members_[drop].begin(), members_[drop].end());
-    members_[drop].clear();
+    std::vector<std::size_t>& kept = members_[keep];
+    std::vector<std::size_t> dropped = std::move(members_[drop]);
+    members_.erase(drop);
+    if (dropped.size() > kept.size()) std::swap(dropped, kept);
+    kept.insert(kept.end(), dropped.begin(), dropped.end());
     link_derivatives(drop, drop_sign, keep);
     return true;
   }

@@ -24,6 +24,14 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
   event_state_offset_ = inputs_.size();
   inputs_.insert(inputs_.end(), layout.discrete_vars.begin(), layout.discrete_vars.end());
   inputs_.insert(inputs_.end(), layout.pre_vars.begin(), layout.pre_vars.end());
+  initial_slot_ = inputs_.size();
+  if (sys_.initial == kNoVar) {  // keeps the layout fixed: a slot nobody reads
+    FlatVariable unused;
+    unused.name = "$initial";
+    unused.input = true;
+    sys_.initial = sys_.add_variable(std::move(unused));
+  }
+  inputs_.push_back(sys_.initial);
   std::vector<ExprId> crossings;
   for (const Relation& r : relations_) {
     inputs_.push_back(r.var);
@@ -118,10 +126,8 @@ std::span<double> CompiledDae::discrete_state() {
 std::span<double> CompiledDae::pre_state() {
   return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size(), layout_.pre_vars.size()};
 }
-std::span<double> CompiledDae::relation_state() {
-  return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size() + layout_.pre_vars.size(),
-          relations_.size()};
-}
+std::span<double> CompiledDae::relation_state() { return {packed_.data() + initial_slot_ + 1, relations_.size()}; }
+void CompiledDae::set_initial(bool initial) { packed_[initial_slot_] = initial ? 1.0 : 0.0; }
 
 void CompiledDae::crossings(double t, const double* y, const double* yp, double* g) const {
   if (!relations_.empty()) crossing_tape_->evaluate(t, pack(y, yp, 0.0), g);

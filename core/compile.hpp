@@ -68,6 +68,7 @@ class CompiledDae {
   std::span<double> discrete_state();
   std::span<double> pre_state();
   std::span<double> relation_state();
+  void set_initial(bool initial);  // the value of initial()
   std::size_t relation_count() const { return relations_.size(); }
   // Crossing functions g_k = a - b of the relations, for the root finder.
   void crossings(double t, const double* y, const double* yp, double* g) const;
@@ -94,7 +95,7 @@ class CompiledDae {
   std::vector<Relation> relations_;
   std::unordered_map<ExprId, std::size_t> relation_of_node_;
   std::vector<ExprId> frozen_value_of_;
-  std::size_t event_state_offset_ = 0;
+  std::size_t event_state_offset_ = 0, initial_slot_ = 0;
 
   FlatSystem& sys_;
   const DaeLayout& layout_;

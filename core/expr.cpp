@@ -178,6 +178,12 @@ std::size_t ExprPool::NodeHash::operator()(const Node& n) const {
   for (std::uint64_t part : {std::uint64_t{n.aux}, std::uint64_t{n.a}, std::uint64_t{n.b}, std::uint64_t{n.c},
                              std::bit_cast<std::uint64_t>(n.value)})
     h ^= part + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  // Final avalanche (MurmurHash3's fmix64): the index probes with the low bits only.
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ULL;
+  h ^= h >> 33;
   return static_cast<std::size_t>(h);
 }
 
@@ -187,13 +193,39 @@ bool ExprPool::NodeEq::operator()(const Node& x, const Node& y) const {
          x.c == y.c && std::bit_cast<std::uint64_t>(x.value) == std::bit_cast<std::uint64_t>(y.value);
 }
 
+// Open addressing over node ids (the nodes themselves are the keys): one flat array, no
+// allocation per node, and a probe touches contiguous memory. Load factor at most 1/2.
 ExprId ExprPool::intern(const Node& n) {
-  auto found = index_.find(n);  // find before emplace: a hit then allocates nothing
-  if (found != index_.end()) return found->second;
-  const auto id = static_cast<ExprId>(nodes_.size());
-  nodes_.push_back(n);
-  index_.emplace(n, id);
-  return id;
+  if (2 * (nodes_.size() + 1) > slots_.size()) grow_index();
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = NodeHash{}(n) & mask;; i = (i + 1) & mask) {
+    const ExprId id = slots_[i];
+    if (id == kEmptySlot) {
+      slots_[i] = static_cast<ExprId>(nodes_.size());
+      nodes_.push_back(n);
+      return slots_[i];
+    }
+    if (NodeEq{}(nodes_[id], n)) return id;
+  }
+}
+
+void ExprPool::grow_index() {
+  slots_.assign(std::max<std::size_t>(64, 2 * slots_.size()), kEmptySlot);
+  const std::size_t mask = slots_.size() - 1;
+  for (ExprId id = 0; id < nodes_.size(); ++id) {
+    std::size_t i = NodeHash{}(nodes_[id]) & mask;
+    while (slots_[i] != kEmptySlot) i = (i + 1) & mask;
+    slots_[i] = id;
+  }
+}
+
+std::uint32_t ExprPool::new_epoch(std::vector<std::uint32_t>& stamps, std::uint32_t& epoch) const {
+  stamps.resize(nodes_.size(), 0);
+  if (++epoch == 0) {  // wrapped: start the stamps afresh
+    std::fill(stamps.begin(), stamps.end(), 0);
+    epoch = 1;
+  }
+  return epoch;
 }
 
 ExprPool::ExprPool() {
@@ -383,12 +415,14 @@ ExprId ExprPool::rebuild(const Node& n, ExprId a, ExprId b, ExprId c) {
 // ---------------------------------------------------------------- inspection
 
 std::vector<VarId> ExprPool::variables(ExprId e) const {
-  std::unordered_set<ExprId> visited;
+  // Visit marks in a reusable stamp array: this runs for every equation, and a hash set per call
+  // was most of the compile time of big netlists.
+  const std::uint32_t epoch = new_epoch(visit_stamp_, visit_epoch_);
   std::vector<VarId> vars;
   walk_post_order(
-      *this, e, [&](ExprId n) { return visited.contains(n); },
+      *this, e, [&](ExprId n) { return visit_stamp_[n] == epoch; },
       [&](ExprId n) {
-        visited.insert(n);
+        visit_stamp_[n] = epoch;
         if (nodes_[n].op == Op::Var) vars.push_back(nodes_[n].aux);
       });
   std::sort(vars.begin(), vars.end());  // each Var node is unique, so no duplicates
@@ -498,7 +532,33 @@ ExprId ExprPool::time_derivative(ExprId e, const std::function<ExprId(VarId)>& d
 // Post-order rebuild of e: children first, then finish(original node, node rebuilt from the
 // rewritten children) gives the node's result. Memoized within one call.
 ExprId ExprPool::rewrite(ExprId e, const std::function<ExprId(ExprId original, ExprId rebuilt)>& finish) {
-  std::unordered_map<ExprId, ExprId> memo;
+  // The memo lives in stamped arrays indexed by node id (reused across calls); a nested call
+  // (finish rewriting again) gets arrays of its own.
+  std::vector<std::uint32_t> own_stamps;
+  std::vector<ExprId> own_values;
+  std::uint32_t own_epoch = 0;
+  const bool nested = rewriting_;
+  rewriting_ = true;
+  std::vector<std::uint32_t>& stamps = nested ? own_stamps : rewrite_stamp_;
+  std::vector<ExprId>& values = nested ? own_values : rewrite_value_;
+  const std::uint32_t epoch = new_epoch(stamps, nested ? own_epoch : rewrite_epoch_);
+  values.resize(stamps.size());
+  struct Memo {
+    std::vector<std::uint32_t>& stamps;
+    std::vector<ExprId>& values;
+    std::uint32_t epoch;
+    bool contains(ExprId n) const { return stamps[n] == epoch; }
+    ExprId at(ExprId n) const { return values[n]; }
+    void emplace(ExprId n, ExprId v) {
+      stamps[n] = epoch;
+      values[n] = v;
+    }
+  } memo{stamps, values, epoch};
+  struct Reset {
+    bool& flag;
+    bool value;
+    ~Reset() { flag = value; }
+  } reset{rewriting_, nested};
   walk_post_order(
       *this, e, [&](ExprId n) { return memo.contains(n); },
       [&](ExprId n) {
@@ -540,7 +600,20 @@ ExprId ExprPool::map_relations(ExprId e, const std::function<std::optional<ExprI
 // nullopt; products, quotients and ifs stay affine only when the v-dependence is on one side.
 std::optional<std::pair<ExprId, ExprId>> ExprPool::linear_in(ExprId e, VarId v) {
   using Affine = std::optional<std::pair<ExprId, ExprId>>;
-  std::unordered_map<ExprId, Affine> form;
+  // Memo in reusable stamped arrays (this runs once per equation of big netlists). The builders
+  // called below may grow the pool, but only nodes that existed at the start are looked up.
+  const std::uint32_t epoch = new_epoch(linear_stamp_, linear_epoch_);
+  linear_form_.resize(linear_stamp_.size());
+  struct {
+    ExprPool& pool;
+    std::uint32_t epoch;
+    bool contains(ExprId n) const { return pool.linear_stamp_[n] == epoch; }
+    const Affine& at(ExprId n) const { return pool.linear_form_[n]; }
+    void emplace(ExprId n, Affine f) {
+      pool.linear_stamp_[n] = epoch;
+      pool.linear_form_[n] = f;
+    }
+  } form{*this, epoch};
   const auto is_free = [&](const Affine& f) { return f && f->first == zero_; };
   walk_post_order(
       *this, e, [&](ExprId n) { return form.contains(n); },

@@ -139,7 +139,19 @@ class ExprPool {
   struct NodeEq { bool operator()(const Node& x, const Node& y) const; };
 
   std::vector<Node> nodes_;
-  std::unordered_map<Node, ExprId, NodeHash, NodeEq> index_;
+  void grow_index();
+  std::uint32_t new_epoch(std::vector<std::uint32_t>& stamps, std::uint32_t& epoch) const;
+  static constexpr ExprId kEmptySlot = static_cast<ExprId>(-1);
+  std::vector<ExprId> slots_;  // open-addressing index of nodes_
+  mutable std::vector<std::uint32_t> visit_stamp_;
+  mutable std::uint32_t visit_epoch_ = 0;
+  std::vector<std::uint32_t> rewrite_stamp_;
+  std::vector<ExprId> rewrite_value_;
+  std::uint32_t rewrite_epoch_ = 0;
+  bool rewriting_ = false;
+  std::vector<std::uint32_t> linear_stamp_;
+  std::vector<std::optional<std::pair<ExprId, ExprId>>> linear_form_;
+  std::uint32_t linear_epoch_ = 0;
   std::unordered_map<std::uint64_t, ExprId> derivative_memo_;  // (e << 32 | v) -> de/dv
   ExprId zero_ = 0, one_ = 0;
 };

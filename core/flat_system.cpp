@@ -29,9 +29,20 @@ VarId FlatSystem::pre(VarId x) {
   p.where = variables[x].where;
   p.pre_of = x;
   p.discrete = true;
+  p.input = true;
   const VarId id = add_variable(std::move(p));
   variables[x].pre = id;
   return id;
+}
+
+VarId FlatSystem::initial_flag() {
+  if (initial != kNoVar) return initial;
+  FlatVariable flag;
+  flag.name = "$initial";
+  flag.discrete = true;
+  flag.input = true;
+  initial = add_variable(std::move(flag));
+  return initial;
 }
 
 std::string FlatSystem::located(const std::string& instance) const {

@@ -26,6 +26,7 @@ struct FlatVariable {
   bool discrete = false;         // piecewise constant: changes only at events
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
+  bool input = false;            // set by the solver, not an unknown: pre(x), initial()
   SourceLoc where;
 };
 
@@ -60,6 +61,9 @@ struct FlatSystem {
   VarId derivative(VarId x);
   // The value of discrete x before the current event, pre(x), created on first use.
   VarId pre(VarId x);
+  // initial(): 1 during the initial event iteration, 0 after; created on first use.
+  VarId initial_flag();
+  VarId initial = kNoVar;
   std::string describe(VarId v) const { return variables[v].name; }
   // "name (file:line)" for messages; the bare name when the instance is unknown.
   std::string located(const std::string& instance) const;

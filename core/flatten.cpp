@@ -83,12 +83,12 @@ class Flattener {
 
     for (const PortDecl& port : type->ports) add_port(*type, port, path, !type->components.empty());
     for (const VariableDecl& v : type->variables) add_declared_variable(v, path, scope);
-    apply_start_overrides(decl, path, parent);
     std::map<std::string, std::uint32_t> tables;
     for (const TableDecl& t : type->tables) tables[t.name] = add_table(t, path, scope);
     for (const EquationDecl& e : type->equations) add_equation(e, *type, path, scope, tables);
     if (type->components.empty()) sys_.components.push_back(path);
     instantiate_children(type->components, type->connections, path + ".", type, scope, depth);
+    apply_start_overrides(decl, path, parent);  // after the children: may name their variables
   }
 
   std::string suggestion(const std::string& name) const {
@@ -224,6 +224,7 @@ class Flattener {
       throw InputError("unknown name '" + name + "' in an equation of " + type.name, SourceLoc{"", 0, column});
     };
     ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(x)); };
+    ctx.initial = [&] { return sys_.pool.variable(sys_.initial_flag()); };
     ctx.resolve_pre = [&](const std::string& name, int column) -> ExprId {
       const VarId v = sys_.find(path + "." + name);
       if (v == kNoVar || !sys_.variables[v].discrete)
@@ -237,7 +238,7 @@ class Flattener {
     };
     try {
       FlatEquation eq;
-      eq.residual = lower_equation(parse_equation(decl.text), sys_.pool, ctx);
+      eq.residual = lower_equation(parsed(decl), sys_.pool, ctx);
       eq.component = path;
       eq.text = decl.text;
       eq.where = decl.where;
@@ -249,6 +250,13 @@ class Flattener {
       if (e.where().column > 0) where.column += e.where().column;
       throw InputError(std::string(e.what()) + " (in \"" + decl.text + "\")", where, path);
     }
+  }
+
+  // Each equation of a type is parsed once, however many instances the type has.
+  const EquationAst& parsed(const EquationDecl& decl) {
+    auto it = parsed_.find(&decl);
+    if (it == parsed_.end()) it = parsed_.emplace(&decl, parse_equation(decl.text)).first;
+    return it->second;
   }
 
   // --- connections ---
@@ -437,6 +445,7 @@ class Flattener {
   UnionFind sets_;
   std::unordered_map<std::string, int> outside_, inside_;
   std::map<int, std::pair<std::string, SourceLoc>> net_where_;
+  std::unordered_map<const EquationDecl*, EquationAst> parsed_;
 };
 
 }  // namespace

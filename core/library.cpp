@@ -151,6 +151,28 @@ const VariableDecl* ComponentType::find_variable(const std::string& n) const {
   return nullptr;
 }
 
+// `w = { start = 0, fixed = true }`; an unquoted dotted key (a.w = {...}) arrives as nested
+// tables and becomes the path "a.w".
+void read_start(const std::string& path, const toml::table& t, const std::string& file, const std::string& instance,
+                std::map<std::string, StartOverride>& starts) {
+  const bool nested = !t.empty() && std::all_of(t.begin(), t.end(), [](const auto& kv) {
+    return kv.first.str() != "start" && kv.first.str() != "fixed" && kv.second.is_table();
+  });
+  if (nested) {
+    for (auto&& [key, value] : t) read_start(path + "." + std::string(key.str()), *value.as_table(), file, instance, starts);
+    return;
+  }
+  StartOverride s;
+  s.where = location(t, file);
+  expect_keys(t, file, "initial value of '" + instance + "." + path + "'", {"start", "fixed"});
+  if (auto st = t.get("start")) s.start = read_value(*st, file, "start of '" + path + "'");
+  if (auto f = t.get("fixed")) {
+    if (!f->is_boolean()) throw InputError("fixed must be true or false", location(*f, file), instance);
+    s.fixed = f->as_boolean()->get();
+  }
+  starts[path] = s;
+}
+
 InstanceDecl read_instance(const std::string& name, const toml::table& table, const std::string& file,
                            const SourceLoc& where) {
   InstanceDecl inst;
@@ -164,16 +186,7 @@ InstanceDecl read_instance(const std::string& name, const toml::table& table, co
     const std::string k(key.str());
     if (k == "type") continue;
     if (const toml::table* t = value.as_table()) {  // w = { start = 0, fixed = true }
-      StartOverride s;
-      s.where = location(key, file);
-      expect_keys(*t, file, "initial value of '" + name + "." + k + "'", {"start", "fixed"});
-      if (auto st = t->get("start")) s.start = read_value(*st, file, "start of '" + k + "'");
-      if (auto f = t->get("fixed")) {
-        if (!f->is_boolean()) throw InputError("fixed must be true or false", location(*f, file), name);
-        s.fixed = f->as_boolean()->get();
-      }
-      inst.starts[k] = s;
-    } else {
+      read_start(k, *t, file, name, inst.starts);    } else {
       inst.parameters[k] = read_value(value, file, "parameter '" + k + "' of '" + name + "'");
     }
   }

@@ -118,6 +118,11 @@ class Lowering {
       const std::uint32_t index = ctx_.resolve_table(table, args[0].column);
       return pool_.table(index, 0, lower(args[1]));
     }
+    if (ast.text == "initial") {
+      check_arity(ast, 0);
+      require_available(static_cast<bool>(ctx_.initial), ast);
+      return ctx_.initial();
+    }
     if (ast.text == "noEvent") {
       check_arity(ast, 1);
       return lower(args[0]);

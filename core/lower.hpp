@@ -26,6 +26,8 @@ struct LowerContext {
   std::function<ExprId(const std::string& name, int column)> resolve_pre;
   // table1(NAME, x): NAME is a table name -> table index. May be empty: then table1() is an error.
   std::function<std::uint32_t(const std::string& name, int column)> resolve_table;
+  // initial(): true during the initial event iteration. May be empty: then initial() is an error.
+  std::function<ExprId()> initial;
 };
 
 // Names that lower() resolves itself, without asking resolve_name: "time" and "pi".

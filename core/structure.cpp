@@ -47,7 +47,7 @@ class Analyzer {
   }
 
   // pre(x) is an input of the system, not an unknown: no column.
-  bool is_input(VarId v) const { return sys_.variables[v].pre_of != kNoVar; }
+  bool is_input(VarId v) const { return sys_.variables[v].input; }
 
   std::vector<int> incidence(ExprId e) {
     std::vector<int> cols;

@@ -26,6 +26,7 @@ std::function<int()> add_check(CLI::App& app) {
               << l.size() - l.n_states << " algebraic)\n"
               << "  explicit assignments     " << l.explicit_count << "\n"
               << "  jacobian nonzeros        " << model->dae->jacobian_pattern().nnz() << "\n"
+              << "  expression nodes         " << model->system.pool.size() << "\n"
               << "  initial values           consistent (" << init.newton_iterations << " Newton iterations, "
               << init.released.size() << " start values adjusted)\n";
     return 0;

@@ -38,9 +38,22 @@ void print_type(const ComponentType& t, std::ostream& out) {
     for (const auto& v : t.variables) out << " `" << v.name << "`" << (v.unit.empty() ? "" : " [" + v.unit + "]");
     out << "\n\n";
   }
-  out << "```\n";
-  for (const auto& e : t.equations) out << e.text << "\n";
-  out << "```\n\n";
+  if (!t.components.empty()) {
+    out << "Parts:";
+    for (const auto& c : t.components) out << " `" << c.name << "` (" << c.type << ")";
+    out << "\n\nConnections:";
+    for (const auto& c : t.connections) {
+      out << " [";
+      for (std::size_t k = 0; k < c.ends.size(); ++k) out << (k ? ", " : "") << "`" << c.ends[k].path << "`";
+      out << "]";
+    }
+    out << "\n\n";
+  }
+  if (!t.equations.empty()) {
+    out << "```\n";
+    for (const auto& e : t.equations) out << e.text << "\n";
+    out << "```\n\n";
+  }
 }
 
 }  // namespace
