@@ -264,9 +264,14 @@ ExprId ExprPool::constant(double v) {
 }
 
 ExprId ExprPool::variable(VarId v) {
+  // Variables are looked up far more often than built: a direct table skips the hash probe.
+  if (v < variable_nodes_.size() && variable_nodes_[v] != kEmptySlot) return variable_nodes_[v];
   Node n = operation(Op::Var, 0);
   n.aux = v;
-  return intern(n);
+  const ExprId id = intern(n);
+  if (v >= variable_nodes_.size()) variable_nodes_.resize(std::max<std::size_t>(v + 1, 2 * variable_nodes_.size()), kEmptySlot);
+  variable_nodes_[v] = id;
+  return id;
 }
 
 ExprId ExprPool::time() { return intern(operation(Op::Time, 0)); }

@@ -143,6 +143,7 @@ class ExprPool {
   std::uint32_t new_epoch(std::vector<std::uint32_t>& stamps, std::uint32_t& epoch) const;
   static constexpr ExprId kEmptySlot = static_cast<ExprId>(-1);
   std::vector<ExprId> slots_;  // open-addressing index of nodes_
+  std::vector<ExprId> variable_nodes_;  // VarId -> its Var node
   mutable std::vector<std::uint32_t> visit_stamp_;
   mutable std::uint32_t visit_epoch_ = 0;
   std::vector<std::uint32_t> rewrite_stamp_;

@@ -14,7 +14,6 @@ VarId FlatSystem::derivative(VarId x) {
   FlatVariable d;
   d.name = "der(" + variables[x].name + ")";
   d.component = variables[x].component;
-  d.where = variables[x].where;
   d.derivative_of = x;
   const VarId id = add_variable(std::move(d));
   variables[x].derivative = id;
@@ -26,7 +25,6 @@ VarId FlatSystem::pre(VarId x) {
   FlatVariable p;
   p.name = "$pre(" + variables[x].name + ")";
   p.component = variables[x].component;
-  p.where = variables[x].where;
   p.pre_of = x;
   p.discrete = true;
   p.input = true;

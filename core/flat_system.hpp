@@ -22,12 +22,11 @@ struct FlatVariable {
   bool fixed = false;        // start is an initial condition that must hold
   bool start_given = false;  // start was written (type or netlist), not the default 0
   VarId derivative = kNoVar;     // der(this), if it exists
-  VarId derivative_of = kNoVar;  // for der(x): x
+  VarId derivative_of = kNoVar;  // for der(x): x  (no SourceLoc here: messages locate the component)
   bool discrete = false;         // piecewise constant: changes only at events
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
   bool input = false;            // set by the solver, not an unknown: pre(x), initial()
-  SourceLoc where;
 };
 
 enum class EquationOrigin { Component, Connection, UnconnectedPort };

@@ -56,6 +56,8 @@ class Flattener {
     root_type_.file = net.file;
     root_instance_.name = net.name;
     ParameterScope root_scope(root_type_, root_instance_, "", nullptr, sys_.pool);
+    sys_.variables.reserve(16 * net.components.size());  // a typical component has a dozen or so
+    sys_.by_name.reserve(16 * net.components.size());
     instantiate_children(net.components, net.connections, "", nullptr, root_scope, 0);
     emit_connection_equations();
     check_grounds();
@@ -150,7 +152,6 @@ class Flattener {
     v.name = name;
     v.component = component;
     v.unit = unit;
-    v.where = where;
     return sys_.add_variable(std::move(v));
   }
 
