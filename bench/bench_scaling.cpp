@@ -85,6 +85,7 @@ void Simulate(benchmark::State& state, Generator generate) {
   const SimulationOptions options = options_from(model->netlist.settings);
   SolverStats stats;
   for (auto _ : state) {
+    stats = SolverStats{};  // simulate() adds to the counters
     Results results = simulate(*model->dae, model->system, model->layout, options, outputs, &stats);
     benchmark::DoNotOptimize(results.values.data());
   }
@@ -93,6 +94,25 @@ void Simulate(benchmark::State& state, Generator generate) {
   state.counters["residuals"] = static_cast<double>(stats.residual_evaluations);
   state.counters["factorizations"] = static_cast<double>(stats.factorizations);
 }
+
+// Dense LU against KLU on small ladders: where the automatic choice (kDenseLimit) switches.
+void LinearSolverChoice(benchmark::State& state, LinearSolver solver) {
+  const GeneratedNetlist netlist = rc_ladder(static_cast<int>(state.range(0)));
+  const std::unique_ptr<Model> model = load_model(netlist_file(netlist).string());
+  const std::vector<VarId> outputs = model->signals(netlist.signals);
+  SimulationOptions options = options_from(model->netlist.settings);
+  options.linear_solver = solver;
+  SolverStats stats;
+  for (auto _ : state) {
+    stats = SolverStats{};  // simulate() adds to the counters
+    Results results = simulate(*model->dae, model->system, model->layout, options, outputs, &stats);
+    benchmark::DoNotOptimize(results.values.data());
+  }
+  count_size(state, *model);
+  state.counters["steps"] = static_cast<double>(stats.steps);
+}
+BENCHMARK_CAPTURE(LinearSolverChoice, dense, LinearSolver::Dense)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(LinearSolverChoice, klu, LinearSolver::Klu)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
 
 // N = 10, 100, 1000, 10000 sections.
 void sections(benchmark::internal::Benchmark* b) { b->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond); }

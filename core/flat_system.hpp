@@ -37,6 +37,7 @@ struct FlatEquation {
   std::string text;       // as written, or a generated description
   SourceLoc where;
   EquationOrigin origin = EquationOrigin::Component;
+  VarId lhs = kNoVar;     // the variable written alone on the left ("mode = ..."), if any
 };
 
 struct FlatSystem {

@@ -239,7 +239,9 @@ class Flattener {
     };
     try {
       FlatEquation eq;
-      eq.residual = lower_equation(parsed(decl), sys_.pool, ctx);
+      const EquationAst& ast = parsed(decl);
+      eq.residual = lower_equation(ast, sys_.pool, ctx);
+      if (ast.lhs.kind == Ast::Kind::Name && !scope.has(ast.lhs.text)) eq.lhs = sys_.find(path + "." + ast.lhs.text);
       eq.component = path;
       eq.text = decl.text;
       eq.where = decl.where;

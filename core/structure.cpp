@@ -25,6 +25,7 @@ class Analyzer {
     layout_.aliases_removed = alias_.removed;
     build_graph();
     check_balance();
+    split_discrete();
     reduce_index();
     select_dummy_derivatives();
     order_and_solve();
@@ -46,8 +47,11 @@ class Analyzer {
     return col_of_var_[v];
   }
 
-  // pre(x) is an input of the system, not an unknown: no column.
-  bool is_input(VarId v) const { return sys_.variables[v].input; }
+  // Inputs of the continuous system have no column: pre(x) and initial() always, discrete
+  // variables once their defining equations are split off.
+  bool is_input(VarId v) const {
+    return sys_.variables[v].input || (discrete_split_ && sys_.variables[v].discrete);
+  }
 
   std::vector<int> incidence(ExprId e) {
     std::vector<int> cols;
@@ -170,9 +174,54 @@ class Analyzer {
   }
 
   // --- discrete variables ---
-  // A discrete variable is an unknown like any other for matching; the equation the matching
-  // gives it is evaluated only at events, and everywhere else the variable is an input of the
-  // continuous system, held since the last event.
+  // A discrete variable is defined by the equation that names it alone on the left (mode = ...),
+  // evaluated only at events; everywhere else it is an input of the continuous system, held
+  // since the last event. (Structural matching alone cannot tell: "locked = not startForward"
+  // contains startForward too.)
+  void split_discrete() {
+    std::map<VarId, int> defining;
+    for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+      VarId lhs = alias_.equations[r].lhs;
+      if (lhs == kNoVar) continue;
+      const Node& n = pool_.node(alias_.replacement[lhs]);
+      if (n.op != Op::Var) continue;
+      lhs = n.aux;
+      if (sys_.variables[lhs].discrete && !defining.count(lhs)) defining[lhs] = r;
+    }
+    bool any = false;
+    for (VarId v = 0; v < alias_.eliminated.size(); ++v) {
+      if (!is_unknown_base(v) || !sys_.variables[v].discrete) continue;
+      any = true;
+      if (!defining.count(v))
+        throw InputError("the discrete variable '" + sys_.variables[v].name +
+                             "' needs an equation with it alone on the left: " + sys_.variables[v].name + " = ...",
+                         sys_.instance_where[sys_.variables[v].component], sys_.variables[v].component);
+    }
+    if (!any) return;
+    std::set<int> discrete_rows;
+    for (const auto& [v, r] : defining) {
+      discrete_rows.insert(r);
+      EquationInfo e = rows_[r];
+      e.solves = v;
+      e.role = EquationRole::Discrete;
+      discrete_rows_.push_back(e);
+    }
+    std::vector<EquationInfo> continuous;
+    for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
+      if (!discrete_rows.count(r)) continuous.push_back(rows_[r]);
+    discrete_split_ = true;
+    rows_.clear();
+    graph_ = BipartiteGraph();
+    col_of_var_.clear();
+    var_of_col_.clear();
+    for (EquationInfo& e : continuous) {
+      rows_.push_back(e);
+      graph_.add_row(incidence(e.expr));
+    }
+    for (VarId v = 0; v < alias_.eliminated.size(); ++v)
+      if (is_unknown_base(v) && !sys_.variables[v].discrete) column(v);
+  }
+
   // Discrete equations solved for their variable, in dependency order, in terms of the solver's
   // variables, pre() values and the discrete variables (as they were before this update).
   void solve_discrete() {
@@ -379,13 +428,6 @@ class Analyzer {
     std::vector<int> index_of_row(rows_.size(), -1);
     for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
       if (!kept_row_[r]) continue;
-      const VarId solves = var_of_col_[final_matching_.col_of_row(r)];
-      if (sys_.variables[solves].discrete) {  // evaluated at events; an input everywhere else
-        discrete_rows_.push_back(rows_[r]);
-        discrete_rows_.back().solves = solves;
-        discrete_rows_.back().role = EquationRole::Discrete;
-        continue;
-      }
       index_of_row[r] = static_cast<int>(final_rows.size());
       final_rows.push_back(r);
     }
@@ -507,6 +549,7 @@ class Analyzer {
   std::vector<VarId> var_of_col_;
   PantelidesResult result_;
   std::vector<EquationInfo> discrete_rows_;
+  bool discrete_split_ = false;
   std::vector<bool> kept_row_;   // rows in the final system
   std::vector<bool> dummy_col_;  // derivative columns turned into algebraic unknowns
   Matching final_matching_;

@@ -21,6 +21,7 @@ EventHandler::EventHandler(CompiledDae& dae, const FlatSystem& sys, const DaeLay
     : dae_(dae), sys_(sys), layout_(layout), pre_sources_(dae.outputs(pre_bases(sys, layout))) {}
 
 void EventHandler::prepare_start(double t0) {
+  dae_.set_initial(true);
   auto discrete = dae_.discrete_state();
   for (std::size_t d = 0; d < discrete.size(); ++d) discrete[d] = sys_.variables[layout_.discrete_vars[d]].start;
   auto pre = dae_.pre_state();
@@ -45,6 +46,7 @@ int EventHandler::iterate(double t, std::vector<double>& y, std::vector<double>&
   for (int iteration = 1; iteration <= kMaxIterations; ++iteration) {
     bool changed = false;
     flipping.clear();
+    update_pre(t, y, yp);
     dae_.crossings(t, y.data(), yp.data(), g.data());
     auto relations = dae_.relation_state();
     for (std::size_t k = 0; k < nr; ++k) {
@@ -57,7 +59,6 @@ int EventHandler::iterate(double t, std::vector<double>& y, std::vector<double>&
         flipping.insert(k);
       }
     }
-    update_pre(t, y, yp);
     dae_.discrete_update(t, y.data(), yp.data(), updated.data());
     auto discrete = dae_.discrete_state();
     for (std::size_t d = 0; d < updated.size(); ++d)

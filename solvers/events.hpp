@@ -25,6 +25,8 @@ class EventHandler {
   // dae.size()) are updated to a consistent point. Returns the number of iterations.
   int iterate(double t, std::vector<double>& y, std::vector<double>& yp, const int* crossed);
   long events() const { return events_; }
+  // Ends the initial event iteration: initial() is false from now on.
+  void started() { dae_.set_initial(false); }
 
  private:
   void update_pre(double t, const std::vector<double>& y, const std::vector<double>& yp);

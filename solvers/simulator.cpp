@@ -87,6 +87,24 @@ void error_handler(int, const char*, const char*, char* message, void* data) {
   static_cast<IdaRun*>(data)->last_message = message;
 }
 
+void add_counters(void* mem, SolverStats& stats) {
+  long value = 0;
+  IDAGetNumSteps(mem, &value);
+  stats.steps += value;
+  IDAGetNumResEvals(mem, &value);
+  stats.residual_evaluations += value;
+  IDAGetNumJacEvals(mem, &value);
+  stats.jacobian_evaluations += value;
+  IDAGetNumLinSolvSetups(mem, &value);
+  stats.factorizations += value;
+  IDAGetNumErrTestFails(mem, &value);
+  stats.error_test_failures += value;
+  IDAGetNumNonlinSolvIters(mem, &value);
+  stats.nonlinear_iterations += value;
+  IDAGetNumNonlinSolvConvFails(mem, &value);
+  stats.nonlinear_failures += value;
+}
+
 std::vector<double> output_times(const SimulationOptions& o) {
   const double interval = o.interval > 0 ? o.interval : (o.stop_time - o.start_time) / 500.0;
   std::vector<double> times;
@@ -144,7 +162,12 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
   std::vector<double> row(outputs.size());
   std::vector<double> full_yp(n, 0.0);
   std::copy(init.yp.begin(), init.yp.end(), full_yp.begin());
-  if (events.any()) events.iterate(options.start_time, init.y, full_yp, nullptr);
+  if (events.any()) {
+    events.iterate(options.start_time, init.y, full_yp, nullptr);
+    // initial() turns false without an event: re-evaluate what depends on it (as Modelica does).
+    events.started();
+    events.iterate(options.start_time, init.y, full_yp, nullptr);
+  }
   sampler.evaluate(options.start_time, init.y.data(), full_yp.data(), row.data());
   results.append_row(options.start_time, row);
   if (stats) {
@@ -215,6 +238,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
       events.iterate(t_reached, y, yp, crossed.data());
       std::copy_n(y.begin(), n, N_VGetArrayPointer(run.y));
       std::copy_n(yp.begin(), n, N_VGetArrayPointer(run.yp));
+      if (stats) add_counters(run.mem, *stats);  // IDAReInit resets IDA's own counters
       check(IDAReInit(run.mem, t_reached, run.y, run.yp), "IDAReInit");
       if (t_reached >= times[k]) break;
     }
@@ -223,13 +247,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
     results.append_row(times[k], row);
   }
   if (stats) {
-    IDAGetNumSteps(run.mem, &stats->steps);
-    IDAGetNumResEvals(run.mem, &stats->residual_evaluations);
-    IDAGetNumJacEvals(run.mem, &stats->jacobian_evaluations);
-    IDAGetNumLinSolvSetups(run.mem, &stats->factorizations);
-    IDAGetNumErrTestFails(run.mem, &stats->error_test_failures);
-    IDAGetNumNonlinSolvIters(run.mem, &stats->nonlinear_iterations);
-    IDAGetNumNonlinSolvConvFails(run.mem, &stats->nonlinear_failures);
+    add_counters(run.mem, *stats);
     stats->linear_solver = run.dense ? "dense LU" : "KLU";
     stats->events = events.events();
   }

@@ -37,8 +37,10 @@ struct SolverStats {
   std::string linear_solver;
 };
 
-// Systems at most this large use dense LU (DESIGN.md: KLU wins from about 20 unknowns).
-inline constexpr std::size_t kDenseLimit = 16;
+// Systems at most this large use dense LU. Measured (bench LinearSolverChoice, RC ladders):
+// equal within noise up to 8 unknowns, KLU faster from 16 (0.57 vs 0.61 ms a run) and 32
+// (0.93 vs 1.23 ms); DESIGN.md's crossover of about 20 was for a denser Jacobian.
+inline constexpr std::size_t kDenseLimit = 8;
 
 // Integrates from consistent initial values and samples `outputs` (flat variables) at every
 // output time. Throws SolverError naming the time, step size and the variables with the

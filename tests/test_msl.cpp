@@ -14,15 +14,14 @@
 
 #include "tests/support/run_lever.hpp"
 #include "tests/support/signal_table.hpp"
+#include "tests/support/tube.hpp"
 
 namespace {
 
 using lever::test::signal_list;
 using lever::test::SignalTable;
-
-// Tube half-width: a fraction of the reference signal's range plus a floor for signals near zero.
-constexpr double kTubeRelative = 2e-3;
-constexpr double kTubeAbsolute = 1e-6;
+using lever::test::worst_point;
+using lever::test::WorstPoint;
 
 struct Example {
   std::string name;
@@ -53,25 +52,6 @@ SignalTable reference(const Example& e) {
 std::vector<std::string> reference_signals(const SignalTable& table) {
   std::vector<std::string> names(table.names.begin() + 1, table.names.end());  // all but time
   return names;
-}
-
-struct WorstPoint {
-  double ratio = 0;  // |sim - ref| / tube half-width: inside while <= 1
-  double time = 0, simulated = 0, expected = 0, tube = 0;
-};
-
-WorstPoint worst_point(const SignalTable& ref, const SignalTable& sim, const std::string& name) {
-  const std::vector<double>& values = ref.column(name);
-  const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
-  const double tube = kTubeRelative * (*highest - *lowest) + kTubeAbsolute;
-  WorstPoint worst;
-  for (std::size_t row = 0; row < ref.rows(); ++row) {
-    const double t = ref.time()[row];
-    const double simulated = lever::test::interpolate(sim.time(), sim.column(name), t);
-    const double ratio = std::abs(simulated - values[row]) / tube;
-    if (ratio >= worst.ratio) worst = {ratio, t, simulated, values[row], tube};
-  }
-  return worst;
 }
 
 void expect_inside_tube(const SignalTable& ref, const SignalTable& sim, const std::string& what) {
