@@ -35,7 +35,7 @@ def exponent(kind, model, key):
     return "%.2f" % math.log10(large[key] / small[key])
 
 lines = []
-for model in sorted({m for _, m, _ in runs}):
+for model in sorted({m for k, m, _ in runs if k != "LinearSolverChoice"}):
     sizes = sorted(n for k, m, n in runs if k == "Simulate" and m == model)
     lines += ["### " + model, "",
               "| N | unknowns | Jacobian nonzeros | compile ms | simulate ms | steps | ms per step |",
@@ -56,6 +56,15 @@ for model in sorted({m for _, m, _ in runs}):
             lines.append("| %d | %.1f | %.1f | %.1f | %.1f |" % (
                 n, p["read_ms"], p["flatten_ms"], p["analyze_ms"], p["compile_ms"]))
         lines.append("")
+
+choice = sorted(n for k, m, n in runs if k == "LinearSolverChoice" and m == "dense")
+if choice:
+    lines += ["### dense LU against KLU (RC ladder, one run of the netlist's horizon)", "",
+              "| unknowns | dense ms | KLU ms |", "|---:|---:|---:|"]
+    for n in choice:
+        lines.append("| %d | %.3f | %.3f |" % (n, runs[("LinearSolverChoice", "dense", n)]["cpu_time"] / 1e3,
+                                              runs[("LinearSolverChoice", "klu", n)]["cpu_time"] / 1e3))
+    lines.append("")
 
 table = "\n".join(lines)
 open(sys.argv[2], "w").write(table)

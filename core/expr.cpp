@@ -515,12 +515,19 @@ ExprId ExprPool::differentiate(ExprId id, const std::function<ExprId(ExprId)>& c
 }
 
 ExprId ExprPool::derivative(ExprId e, VarId v) {
-  const auto key = [v](ExprId n) { return (std::uint64_t{n} << 32) | v; };
-  const auto memoized = [&](ExprId n) { return derivative_memo_.at(key(n)); };
+  // Memo per call in reusable stamped arrays: a Jacobian asks for every (residual, variable)
+  // pair once, so a memo kept across calls only grew (10^7 entries for a 10,000-section chain).
+  const std::uint32_t epoch = new_epoch(derivative_stamp_, derivative_epoch_);
+  derivative_value_.resize(derivative_stamp_.size());
+  const auto memoized = [&](ExprId n) { return derivative_value_[n]; };
   const auto leaf = [&](const Node& n) { return n.op == Op::Var && n.aux == v ? one_ : zero_; };
   walk_post_order(
-      *this, e, [&](ExprId n) { return derivative_memo_.contains(key(n)); },
-      [&](ExprId n) { derivative_memo_.emplace(key(n), differentiate(n, memoized, leaf)); });
+      *this, e, [&](ExprId n) { return derivative_stamp_[n] == epoch; },
+      [&](ExprId n) {
+        const ExprId d = differentiate(n, memoized, leaf);
+        derivative_stamp_[n] = epoch;
+        derivative_value_[n] = d;
+      });
   return memoized(e);
 }
 

@@ -153,7 +153,9 @@ class ExprPool {
   std::vector<std::uint32_t> linear_stamp_;
   std::vector<std::optional<std::pair<ExprId, ExprId>>> linear_form_;
   std::uint32_t linear_epoch_ = 0;
-  std::unordered_map<std::uint64_t, ExprId> derivative_memo_;  // (e << 32 | v) -> de/dv
+  std::vector<std::uint32_t> derivative_stamp_;
+  std::vector<ExprId> derivative_value_;
+  std::uint32_t derivative_epoch_ = 0;
   ExprId zero_ = 0, one_ = 0;
 };
 
