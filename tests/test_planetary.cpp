@@ -216,3 +216,25 @@ TEST(PlanetaryFan, CarrierSpeedFollowsTheQuadraticLoadInEachDirection) {
 }
 
 }  // namespace
+
+namespace {
+
+// Sun and ring clutched together: the set is one rigid block of J_s + J_r + J_c, so every member
+// turns at w = T*t/(J_s + J_r + J_c) with a = dw/dt. With k = 2 the carrier needs 3F = J_c*a and
+// the ring J_r*a = -(2F + tau_clutch), so the locked clutch carries tau = -a*(J_r + 2*J_c/3),
+// well below its breakaway torque peak*mu*fn = 550 N*m.
+TEST(PlanetaryLockedByClutch, TurnsAsOneBlockWithTheLeverDiagramsClutchTorque) {
+  const SignalTable sim = simulate("planetary_locked_clutch.toml");
+  const double T = 10, Js = 0.1, Jr = 0.5, Jc = 2.0, a = T / (Js + Jr + Jc);
+  for (std::size_t k = 0; k < sim.rows(); ++k) {
+    const double t = sim.time()[k], w = a * t;
+    EXPECT_NEAR(sim.column("sun.w")[k], w, 1e-6 * (1 + w)) << "t = " << t;
+    EXPECT_NEAR(sim.column("ring.w")[k], w, 1e-6 * (1 + w)) << "t = " << t;
+    EXPECT_NEAR(sim.column("carrier.w")[k], w, 1e-6 * (1 + w)) << "t = " << t;
+    EXPECT_NEAR(sim.column("gear.F")[k], Jc * a / 3, 1e-6) << "t = " << t;
+    EXPECT_NEAR(sim.column("lockup.tau")[k], -a * (Jr + 2 * Jc / 3), 1e-6) << "t = " << t;
+    EXPECT_EQ(sim.column("lockup.mode")[k], 0.0) << "stuck at t = " << t;
+  }
+}
+
+}  // namespace
