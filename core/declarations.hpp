@@ -38,6 +38,7 @@ struct VariableDecl {
   std::optional<WrittenValue> start;
   bool fixed = false;
   bool discrete = false;  // changes only at events; its start is its initial value
+  bool prefer_state = false;  // keep as a state when index reduction must choose (Modelica StateSelect.prefer)
   std::string unit;
   std::string doc;
   SourceLoc where;

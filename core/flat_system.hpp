@@ -24,6 +24,7 @@ struct FlatVariable {
   VarId derivative = kNoVar;     // der(this), if it exists
   VarId derivative_of = kNoVar;  // for der(x): x  (no SourceLoc here: messages locate the component)
   bool discrete = false;         // piecewise constant: changes only at events
+  bool prefer_state = false;     // index reduction keeps it a state if it can
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
   bool input = false;            // set by the solver, not an unknown: pre(x), initial()

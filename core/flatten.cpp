@@ -87,9 +87,10 @@ class Flattener {
     for (const VariableDecl& v : type->variables) add_declared_variable(v, path, scope);
     std::map<std::string, std::uint32_t> tables;
     for (const TableDecl& t : type->tables) tables[t.name] = add_table(t, path, scope);
-    for (const EquationDecl& e : type->equations) add_equation(e, *type, path, scope, tables);
     if (type->components.empty()) sys_.components.push_back(path);
     instantiate_children(type->components, type->connections, path + ".", type, scope, depth);
+    // After the children: a composite's own equations may name their variables (mode = friction.mode).
+    for (const EquationDecl& e : type->equations) add_equation(e, *type, path, scope, tables);
     apply_start_overrides(decl, path, parent);  // after the children: may name their variables
   }
 
@@ -162,6 +163,7 @@ class Flattener {
     FlatVariable& var = sys_.variables[v];
     var.fixed = decl.fixed;
     var.discrete = decl.discrete;
+    var.prefer_state = decl.prefer_state;
     if (decl.start) {
       var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
       var.start_given = true;

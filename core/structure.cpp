@@ -356,7 +356,9 @@ class Analyzer {
   }
 
   // Picks |level| derivative columns in which the level's equations are structurally regular,
-  // preferring derivatives of states whose start value nobody wrote (those states become algebraic).
+  // preferring derivatives of states whose start value nobody wrote (those states become
+  // algebraic), and keeping states marked prefer_state (a clutch's w_rel: while locked, its
+  // der(w_rel) = 0 then holds w_rel exactly, instead of letting it drift with the inertias' speeds).
   bool choose_dummies(const std::vector<int>& level, const std::set<int>& candidates, const std::vector<int>& anti_col,
                       std::vector<int>& chosen) const {
     std::vector<int> local_to_col(candidates.begin(), candidates.end());
@@ -372,13 +374,13 @@ class Analyzer {
     }
     const auto tier = [&](int local) {
       const FlatVariable& state = sys_.variables[var_of_col_[anti_col[local_to_col[local]]]];
-      return state.fixed ? 2 : (state.start_given ? 1 : 0);
+      return (state.prefer_state ? 3 : 0) + (state.fixed ? 2 : (state.start_given ? 1 : 0));
     };
     Matching m;
     m.resize(g.rows(), g.cols);
     for (int r = 0; r < g.rows(); ++r) {
       bool matched = false;
-      for (int allowed_tier = 0; allowed_tier <= 2 && !matched; ++allowed_tier)
+      for (int allowed_tier = 0; allowed_tier <= 5 && !matched; ++allowed_tier)
         matched = augment(g, m, r, [&](int c) { return tier(c) <= allowed_tier; }, nullptr, nullptr);
       if (!matched) return false;
     }

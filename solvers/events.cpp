@@ -1,5 +1,6 @@
 #include "solvers/events.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "solvers/initializer.hpp"
@@ -8,6 +9,7 @@ namespace lever {
 namespace {
 
 constexpr int kMaxIterations = 50;
+constexpr double kHysteresis = 1e-10;  // in the units of each crossing function a - b
 
 std::vector<VarId> pre_bases(const FlatSystem& sys, const DaeLayout& layout) {
   std::vector<VarId> out;
@@ -28,9 +30,39 @@ void EventHandler::prepare_start(double t0) {
   for (std::size_t p = 0; p < pre.size(); ++p) pre[p] = sys_.variables[sys_.variables[layout_.pre_vars[p]].pre_of].start;
   std::vector<double> y(dae_.size()), yp(dae_.size(), 0.0), g(dae_.relation_count());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = sys_.variables[layout_.y_vars[i]].start;
-  dae_.crossings(t0, y.data(), yp.data(), g.data());
+  // Relations may depend on other relations (a Step's output inside fn <= 0): settle them.
   auto relations = dae_.relation_state();
-  for (std::size_t k = 0; k < g.size(); ++k) relations[k] = dae_.relation_holds(k, g[k]) ? 1.0 : 0.0;
+  for (int round = 0; round < kMaxIterations; ++round) {
+    dae_.crossings(t0, y.data(), yp.data(), g.data());
+    bool changed = false;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      const double value = dae_.relation_holds(k, g[k]) ? 1.0 : 0.0;
+      changed = changed || value != relations[k];
+      relations[k] = value;
+    }
+    if (!changed) break;
+  }
+}
+
+// Orderings hold when s*g > 0 (s = +1 for > and >=, -1 for < and <=). A held relation changes
+// only once s*g passes the far side of a band of +-kHysteresis.
+static double ordering_sign(Op op) { return op == Op::Gt || op == Op::Ge ? 1.0 : -1.0; }
+
+bool EventHandler::holds(std::size_t k, double g, bool held) const {
+  const Op op = dae_.relation_op(k);
+  if (op == Op::Eq || op == Op::Ne) return dae_.relation_holds(k, g);
+  const double s = ordering_sign(op) * g;
+  return held ? s > -kHysteresis : s > kHysteresis;
+}
+
+void EventHandler::root_functions(double t, const double* y, const double* yp, double* r) const {
+  dae_.crossings(t, y, yp, r);
+  const auto relations = const_cast<CompiledDae&>(dae_).relation_state();
+  for (std::size_t k = 0; k < dae_.relation_count(); ++k) {
+    const Op op = dae_.relation_op(k);
+    if (op == Op::Eq || op == Op::Ne) continue;
+    r[k] = ordering_sign(op) * r[k] + (relations[k] != 0.0 ? kHysteresis : -kHysteresis);
+  }
 }
 
 void EventHandler::update_pre(double t, const std::vector<double>& y, const std::vector<double>& yp) {
@@ -40,6 +72,18 @@ void EventHandler::update_pre(double t, const std::vector<double>& y, const std:
 
 int EventHandler::iterate(double t, std::vector<double>& y, std::vector<double>& yp, const int* crossed) {
   ++events_;
+  // Events piling up at one instant (each settling, but the next root right away) chatter too.
+  const double instant = 1e-12 * std::max(1.0, std::abs(t));
+  same_instant_ = std::abs(t - last_event_time_) <= instant ? same_instant_ + 1 : 0;
+  last_event_time_ = t;
+  if (same_instant_ > kMaxIterations && crossed) {
+    std::string names;
+    const auto name = [&](VarId v) { return sys_.variables[v].name; };
+    for (std::size_t k = 0; k < dae_.relation_count(); ++k)
+      if (crossed[k]) names += "\n    " + sys_.pool.to_string(dae_.relation_expression(k), name);
+    throw SolverError("chattering at t = " + std::to_string(t) + " s: " + std::to_string(same_instant_) +
+                      " events at this instant, the last triggered by:" + names);
+  }
   const std::size_t nr = dae_.relation_count();
   std::vector<double> g(nr), updated(layout_.discrete_vars.size());
   std::set<std::size_t> flipping;
@@ -50,9 +94,10 @@ int EventHandler::iterate(double t, std::vector<double>& y, std::vector<double>&
     dae_.crossings(t, y.data(), yp.data(), g.data());
     auto relations = dae_.relation_state();
     for (std::size_t k = 0; k < nr; ++k) {
-      // At its own root g is ~0: the crossing direction says which side the solution is going to.
-      const double probe = crossed && crossed[k] ? static_cast<double>(crossed[k]) : g[k];
-      const double value = dae_.relation_holds(k, probe) ? 1.0 : 0.0;
+      // A relation whose root function fired changes value (once); the others follow their
+      // crossing value through the hysteresis band.
+      const bool fired = crossed && crossed[k] && iteration == 1;
+      const double value = fired ? 1.0 - relations[k] : (holds(k, g[k], relations[k] != 0.0) ? 1.0 : 0.0);
       if (value != relations[k]) {
         relations[k] = value;
         changed = true;

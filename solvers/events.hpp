@@ -25,10 +25,16 @@ class EventHandler {
   // dae.size()) are updated to a consistent point. Returns the number of iterations.
   int iterate(double t, std::vector<double>& y, std::vector<double>& yp, const int* crossed);
   long events() const { return events_; }
+  // IDA's root functions: each relation's crossing function with hysteresis around its held
+  // value, so that a relation sitting exactly at zero after an event (a ramp starting from 0)
+  // still fires once it moves away, and a relation cannot flip on round-off.
+  void root_functions(double t, const double* y, const double* yp, double* r) const;
   // Ends the initial event iteration: initial() is false from now on.
   void started() { dae_.set_initial(false); }
 
  private:
+  // Whether relation k holds, given its crossing value g and its held value (hysteresis).
+  bool holds(std::size_t k, double g, bool held) const;
   void update_pre(double t, const std::vector<double>& y, const std::vector<double>& yp);
 
   CompiledDae& dae_;
@@ -36,6 +42,8 @@ class EventHandler {
   const DaeLayout& layout_;
   CompiledDae::Outputs pre_sources_;  // the variables pre() refers to
   long events_ = 0;
+  double last_event_time_ = -1e300;
+  int same_instant_ = 0;
 };
 
 }  // namespace lever

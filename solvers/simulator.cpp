@@ -28,6 +28,7 @@ struct IdaRun {
   std::string last_message;
 
   const CompiledDae* dae = nullptr;
+  const EventHandler* events = nullptr;
   std::vector<double> jac_values;
   bool dense = false;
 
@@ -79,7 +80,7 @@ int jacobian_fn(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNM
 }
 
 int crossing_fn(realtype t, N_Vector y, N_Vector yp, realtype* g, void* data) {
-  static_cast<IdaRun*>(data)->dae->crossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+  static_cast<IdaRun*>(data)->events->root_functions(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
   return 0;
 }
 
@@ -185,6 +186,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
 
   IdaRun run;
   run.dae = &dae;
+  run.events = &events;
   run.dense = options.linear_solver == LinearSolver::Dense ||
               (options.linear_solver == LinearSolver::Automatic && n <= kDenseLimit);
   run.jac_values.resize(dae.jacobian_pattern().nnz());
