@@ -78,26 +78,7 @@ void CompilePhases(benchmark::State& state, Generator generate) {
 }
 
 // Integration over the netlist's horizon, sampling two variables (output is not the cost).
-void Simulate(benchmark::State& state, Generator generate) {
-  const GeneratedNetlist netlist = generate(static_cast<int>(state.range(0)));
-  const std::unique_ptr<Model> model = load_model(netlist_file(netlist).string());
-  const std::vector<VarId> outputs = model->signals(netlist.signals);
-  const SimulationOptions options = options_from(model->netlist.settings);
-  SolverStats stats;
-  for (auto _ : state) {
-    stats = SolverStats{};  // simulate() adds to the counters
-    Results results = simulate(*model->dae, model->system, model->layout, options, outputs, &stats);
-    benchmark::DoNotOptimize(results.values.data());
-  }
-  count_size(state, *model);
-  state.counters["steps"] = static_cast<double>(stats.steps);
-  state.counters["residuals"] = static_cast<double>(stats.residual_evaluations);
-  state.counters["factorizations"] = static_cast<double>(stats.factorizations);
-}
-
-// Dense LU against KLU on small ladders: where the automatic choice (kDenseLimit) switches.
-void LinearSolverChoice(benchmark::State& state, LinearSolver solver) {
-  const GeneratedNetlist netlist = rc_ladder(static_cast<int>(state.range(0)));
+void run_simulation(benchmark::State& state, const GeneratedNetlist& netlist, LinearSolver solver) {
   const std::unique_ptr<Model> model = load_model(netlist_file(netlist).string());
   const std::vector<VarId> outputs = model->signals(netlist.signals);
   SimulationOptions options = options_from(model->netlist.settings);
@@ -110,6 +91,17 @@ void LinearSolverChoice(benchmark::State& state, LinearSolver solver) {
   }
   count_size(state, *model);
   state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["residuals"] = static_cast<double>(stats.residual_evaluations);
+  state.counters["factorizations"] = static_cast<double>(stats.factorizations);
+}
+
+void Simulate(benchmark::State& state, Generator generate) {
+  run_simulation(state, generate(static_cast<int>(state.range(0))), LinearSolver::Automatic);
+}
+
+// Dense LU against KLU on small ladders: where the automatic choice (kDenseLimit) switches.
+void LinearSolverChoice(benchmark::State& state, LinearSolver solver) {
+  run_simulation(state, rc_ladder(static_cast<int>(state.range(0))), solver);
 }
 BENCHMARK_CAPTURE(LinearSolverChoice, dense, LinearSolver::Dense)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(LinearSolverChoice, klu, LinearSolver::Klu)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMicrosecond);

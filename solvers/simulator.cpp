@@ -89,21 +89,21 @@ void error_handler(int, const char*, const char*, char* message, void* data) {
 }
 
 void add_counters(void* mem, SolverStats& stats) {
-  long value = 0;
-  IDAGetNumSteps(mem, &value);
-  stats.steps += value;
-  IDAGetNumResEvals(mem, &value);
-  stats.residual_evaluations += value;
-  IDAGetNumJacEvals(mem, &value);
-  stats.jacobian_evaluations += value;
-  IDAGetNumLinSolvSetups(mem, &value);
-  stats.factorizations += value;
-  IDAGetNumErrTestFails(mem, &value);
-  stats.error_test_failures += value;
-  IDAGetNumNonlinSolvIters(mem, &value);
-  stats.nonlinear_iterations += value;
-  IDAGetNumNonlinSolvConvFails(mem, &value);
-  stats.nonlinear_failures += value;
+  using Getter = int (*)(void*, long*);
+  const std::pair<Getter, long SolverStats::*> counters[] = {
+      {IDAGetNumSteps, &SolverStats::steps},
+      {IDAGetNumResEvals, &SolverStats::residual_evaluations},
+      {IDAGetNumJacEvals, &SolverStats::jacobian_evaluations},
+      {IDAGetNumLinSolvSetups, &SolverStats::factorizations},
+      {IDAGetNumErrTestFails, &SolverStats::error_test_failures},
+      {IDAGetNumNonlinSolvIters, &SolverStats::nonlinear_iterations},
+      {IDAGetNumNonlinSolvConvFails, &SolverStats::nonlinear_failures},
+  };
+  for (const auto& [get, field] : counters) {
+    long value = 0;
+    get(mem, &value);
+    stats.*field += value;
+  }
 }
 
 std::vector<double> output_times(const SimulationOptions& o) {
