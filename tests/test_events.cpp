@@ -53,8 +53,9 @@ TEST(Events, ThermostatSwitchesAtTheAnalyticTimes) {
     if (t > t_end) break;
     EXPECT_NEAR(r.results.at(k, T), analytic(t), 1e-4) << "t = " << t;
     const bool heating = (t > t_on && t < t_off) || t > t_on2;
-    if (std::abs(t - t_on) > 0.5 && std::abs(t - t_off) > 0.5 && std::abs(t - t_on2) > 0.5)
+    if (std::abs(t - t_on) > 0.5 && std::abs(t - t_off) > 0.5 && std::abs(t - t_on2) > 0.5) {
       EXPECT_EQ(r.results.at(k, on), heating ? 1.0 : 0.0) << "t = " << t;
+    }
   }
   EXPECT_GE(r.stats.events, 3);
 }
