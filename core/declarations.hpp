@@ -39,6 +39,7 @@ struct VariableDecl {
   bool fixed = false;
   bool discrete = false;  // changes only at events; its start is its initial value
   bool prefer_state = false;  // keep as a state when index reduction must choose (Modelica StateSelect.prefer)
+  bool constraint = false;    // a constraint force (tooth force, locked torque): listed by inspect --constraints
   std::string unit;
   std::string doc;
   SourceLoc where;

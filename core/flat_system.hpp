@@ -25,6 +25,8 @@ struct FlatVariable {
   VarId derivative_of = kNoVar;  // for der(x): x  (no SourceLoc here: messages locate the component)
   bool discrete = false;         // piecewise constant: changes only at events
   bool prefer_state = false;     // index reduction keeps it a state if it can
+  bool constraint = false;       // a constraint force (see inspect --constraints)
+  std::string doc;               // kept for constraint forces only (messages and listings)
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
   bool input = false;            // set by the solver, not an unknown: pre(x), initial()

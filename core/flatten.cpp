@@ -164,6 +164,8 @@ class Flattener {
     var.fixed = decl.fixed;
     var.discrete = decl.discrete;
     var.prefer_state = decl.prefer_state;
+    var.constraint = decl.constraint;
+    if (decl.constraint) var.doc = decl.doc;
     if (decl.start) {
       var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
       var.start_given = true;

@@ -55,13 +55,17 @@ VariableDecl read_variable(const std::string& name, const toml::node& node, cons
   v.name = name;
   v.where = location(node, file);
   const toml::table& t = as_table(node, file, "variable '" + name + "'");
-  expect_keys(t, file, "variable '" + name + "'", {"start", "unit", "doc", "fixed", "discrete", "prefer_state"});
+  expect_keys(t, file, "variable '" + name + "'", {"start", "unit", "doc", "fixed", "discrete", "prefer_state", "constraint"});
   if (auto s = t.get("start")) v.start = read_value(*s, file, "start of '" + name + "'");
   if (auto u = t.get("unit")) v.unit = read_declared_unit(*u, file, name);
   if (auto d = t.get("doc")) v.doc = read_string(*d, file, "doc of '" + name + "'");
   if (auto f = t.get("fixed")) {
     if (!f->is_boolean()) throw InputError("fixed must be true or false", location(*f, file));
     v.fixed = f->as_boolean()->get();
+  }
+  if (auto c = t.get("constraint")) {
+    if (!c->is_boolean()) throw InputError("constraint must be true or false", location(*c, file));
+    v.constraint = c->as_boolean()->get();
   }
   if (auto p = t.get("prefer_state")) {
     if (!p->is_boolean()) throw InputError("prefer_state must be true or false", location(*p, file));

@@ -25,3 +25,21 @@ TEST(Brake, DeceleratesAtTheSlidingTorqueThenHolds) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(InspectConstraints, ListsToothForceAndClutchTorqueWithTheirEquations) {
+  const auto run = lever::test::run_lever({"inspect", lever::test::test_model("planetary_locked_clutch.toml"), "--constraints"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("constraint forces (2)"), std::string::npos) << run.out;
+  // The planetary's tooth force with the three lever equations that define it.
+  EXPECT_NE(run.out.find("gear.F [N*m]"), std::string::npos) << run.out;
+  for (const char* equation : {"sun.tau = F", "ring.tau = ratio*F", "carrier.tau = -(1 + ratio)*F"})
+    EXPECT_NE(run.out.find(equation), std::string::npos) << equation << "\n" << run.out;
+  // The clutch torque, which is the locked torque sa while stuck.
+  EXPECT_NE(run.out.find("lockup.tau [N*m]"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("tau = if locked then sa"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("rotational.toml:"), std::string::npos) << "equations carry their file and line";
+}
+
+}  // namespace

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 
 #include "apps/lever/commands.hpp"
@@ -23,14 +24,17 @@ std::function<int()> add_inspect(CLI::App& app) {
   auto model_path = std::make_shared<std::string>();
   auto equations = std::make_shared<bool>(false);
   auto variables = std::make_shared<bool>(false);
+  auto constraints = std::make_shared<bool>(false);
   cmd->add_option("model", *model_path, "netlist (.toml)")->required();
   cmd->add_flag("--equations", *equations, "list the equations");
   cmd->add_flag("--variables", *variables, "list the variables");
+  cmd->add_flag("--constraints", *constraints,
+                "list the constraint forces (planetary tooth forces, clutch torques) with the equations that define them");
   return [=]() {
     auto model = load_model(*model_path);
     const FlatSystem& sys = model->system;
     const DaeLayout& layout = model->layout;
-    const bool all = !*equations && !*variables;
+    const bool all = !*equations && !*variables && !*constraints;
     const auto name = [&](VarId v) { return sys.variables[v].name; };
     const auto table = [&](std::uint32_t t) { return sys.table_names[t]; };
     if (*equations || all) {
@@ -42,6 +46,24 @@ std::function<int()> add_inspect(CLI::App& app) {
         if (e.differentiated) std::cout << " (differentiated " << e.differentiated << "x)";
         if (!e.where.file.empty()) std::cout << "  [" << e.where.file << ":" << e.where.line << "]";
         std::cout << "\n";
+      }
+    }
+    if (*constraints) {
+      std::vector<VarId> forces;
+      for (VarId v = 0; v < sys.variables.size(); ++v)
+        if (sys.variables[v].constraint) forces.push_back(v);
+      std::cout << "constraint forces (" << forces.size() << "):\n";
+      for (VarId v : forces) {
+        const FlatVariable& var = sys.variables[v];
+        std::cout << "  " << var.name << (var.unit.empty() ? "" : " [" + var.unit + "]") << ": " << var.doc << "\n";
+        for (const FlatEquation& eq : sys.equations) {
+          if (eq.origin != EquationOrigin::Component || eq.component != var.component) continue;
+          const std::vector<VarId> used = sys.pool.variables(eq.residual);
+          if (!std::binary_search(used.begin(), used.end(), v)) continue;
+          std::cout << "      " << eq.text;
+          if (!eq.where.file.empty()) std::cout << "  [" << eq.where.file << ":" << eq.where.line << "]";
+          std::cout << "\n";
+        }
       }
     }
     if (*variables || all) {
