@@ -20,16 +20,6 @@ std::filesystem::path netlist_file(const GeneratedNetlist& netlist) {
   return write_netlist(netlist, std::filesystem::temp_directory_path() / "lever_bench");
 }
 
-SimulationOptions options_from(const Settings& s) {
-  SimulationOptions options;
-  options.start_time = s.start_time;
-  options.stop_time = s.stop_time;
-  options.interval = s.interval;
-  options.rtol = s.rtol;
-  options.atol = s.atol;
-  return options;
-}
-
 void count_size(benchmark::State& state, const Model& model) {
   state.counters["unknowns"] = static_cast<double>(model.layout.size());
   state.counters["jac_nnz"] = static_cast<double>(model.dae->jacobian_pattern().nnz());

@@ -22,6 +22,17 @@ struct SimulationOptions {
   LinearSolver linear_solver = LinearSolver::Automatic;  // Automatic: dense up to kDenseLimit unknowns
 };
 
+// The options a netlist's [settings] ask for.
+inline SimulationOptions options_from(const Settings& s) {
+  SimulationOptions o;
+  o.start_time = s.start_time;
+  o.stop_time = s.stop_time;
+  o.interval = s.interval;
+  o.rtol = s.rtol;
+  o.atol = s.atol;
+  return o;
+}
+
 struct SolverStats {
   long steps = 0;
   long residual_evaluations = 0;

@@ -24,8 +24,7 @@ struct EventRun {
 EventRun run(const std::string& netlist) {
   EventRun r;
   r.model = load_model(std::string(LEVER_SOURCE_DIR) + "/tests/models/" + netlist);
-  const Settings& s = r.model->netlist.settings;
-  SimulationOptions options{s.start_time, s.stop_time, s.interval, s.rtol, s.atol};
+  const SimulationOptions options = options_from(r.model->netlist.settings);
   r.results = simulate(*r.model->dae, r.model->system, r.model->layout, options, r.model->observable_variables(),
                        &r.stats);
   return r;

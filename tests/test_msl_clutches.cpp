@@ -31,7 +31,7 @@ class CoupledClutches : public ::testing::Test {
   static void SetUpTestSuite() {
     auto model = load_model(test::source_path("models/msl/CoupledClutches.toml"));
     const Settings& s = model->netlist.settings;
-    SimulationOptions options{s.start_time, s.stop_time, s.interval, s.rtol, s.atol};
+    const SimulationOptions options = options_from(s);
     sim_ = new test::SignalTable(test::to_signal_table(
         simulate(*model->dae, model->system, model->layout, options, model->observable_variables(), &stats_)));
     ref_ = new test::SignalTable(test::read_signal_csv(test::source_path("tests/reference/msl/CoupledClutches.csv")));

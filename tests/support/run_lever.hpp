@@ -89,13 +89,7 @@ inline CliRun run_lever(const std::vector<std::string>& arguments) {
 // Loads a netlist and simulates it with its [settings], sampling every observable variable.
 inline Results simulate_netlist(const std::string& path, const std::vector<std::string>& overrides = {}) {
   const auto model = load_model(path, overrides);
-  const Settings& s = model->netlist.settings;
-  SimulationOptions options;
-  options.start_time = s.start_time;
-  options.stop_time = s.stop_time;
-  options.interval = s.interval;
-  options.rtol = s.rtol;
-  options.atol = s.atol;
+  const SimulationOptions options = options_from(model->netlist.settings);
   return simulate(*model->dae, model->system, model->layout, options, model->observable_variables());
 }
 
