@@ -127,6 +127,9 @@ std::span<double> CompiledDae::pre_state() {
   return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size(), layout_.pre_vars.size()};
 }
 std::span<double> CompiledDae::relation_state() { return {packed_.data() + initial_slot_ + 1, relations_.size()}; }
+std::span<const double> CompiledDae::relation_state() const {
+  return {packed_.data() + initial_slot_ + 1, relations_.size()};
+}
 void CompiledDae::set_initial(bool initial) { packed_[initial_slot_] = initial ? 1.0 : 0.0; }
 
 void CompiledDae::crossings(double t, const double* y, const double* yp, double* g) const {

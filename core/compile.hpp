@@ -68,6 +68,7 @@ class CompiledDae {
   std::span<double> discrete_state();
   std::span<double> pre_state();
   std::span<double> relation_state();
+  std::span<const double> relation_state() const;
   void set_initial(bool initial);  // the value of initial()
   std::size_t relation_count() const { return relations_.size(); }
   // Crossing functions g_k = a - b of the relations, for the root finder.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "solvers/initializer.hpp"
 
@@ -57,7 +58,7 @@ bool EventHandler::holds(std::size_t k, double g, bool held) const {
 
 void EventHandler::root_functions(double t, const double* y, const double* yp, double* r) const {
   dae_.crossings(t, y, yp, r);
-  const auto relations = const_cast<CompiledDae&>(dae_).relation_state();
+  const std::span<const double> relations = std::as_const(dae_).relation_state();
   for (std::size_t k = 0; k < dae_.relation_count(); ++k) {
     const Op op = dae_.relation_op(k);
     if (op == Op::Eq || op == Op::Ne) continue;
