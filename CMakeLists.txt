@@ -64,6 +64,11 @@ if(BUILD_TESTING)
   add_executable(lever_tests ${LEVER_TEST_SOURCES})
   # tests/test_backward_volt.cpp checks the benchmark's backward-facing Volt against the forward model
   target_sources(lever_tests PRIVATE bench/backward_volt.cpp)
+  # tests/test_diagnose_report.cpp renders a Diagnosis with the app's report and plot code
+  target_sources(lever_tests PRIVATE apps/lever/diagnose_report.cpp apps/lever/diagnose_figures.cpp
+    apps/lever/plot_render.cpp apps/lever/plot_lines.cpp apps/lever/plot_map.cpp apps/lever/plot_bars.cpp
+    apps/lever/plot_heat.cpp apps/lever/plot_chrome.cpp apps/lever/plot_axis.cpp apps/lever/plot_contours.cpp
+    apps/lever/plot_downsample.cpp apps/lever/svg_writer.cpp)
   target_link_libraries(lever_tests PRIVATE lever_core lever_diagnose GTest::gtest_main PkgConfig::MATIO)
   target_compile_definitions(lever_tests PRIVATE LEVER_BINARY="$<TARGET_FILE:lever>")
   add_dependencies(lever_tests lever)
@@ -90,3 +95,4 @@ if(LEVER_BENCH AND benchmark_FOUND)
     target_link_libraries(lever_bench PRIVATE lever_core benchmark::benchmark)
   endif()
 endif()
+

@@ -82,7 +82,53 @@ std::string mismatch_json(const std::vector<Mismatch>& mismatches) {
   return out + (mismatches.empty() ? "}\n  }" : "\n    }\n  }");
 }
 
+std::string parameters_json(const std::vector<FittedParameter>& parameters) {
+  std::string out = "{";
+  for (std::size_t k = 0; k < parameters.size(); ++k) out += (k ? ", " : "") + json_string(parameters[k].name) + ": " + json_number(parameters[k].value);
+  out += "}, \"uncertainty\": {";
+  for (std::size_t k = 0; k < parameters.size(); ++k) out += (k ? ", " : "") + json_string(parameters[k].name) + ": " + json_number(parameters[k].sigma);
+  out += "}, \"units\": {";
+  for (std::size_t k = 0; k < parameters.size(); ++k) out += (k ? ", " : "") + json_string(parameters[k].name) + ": " + json_string(parameters[k].unit);
+  return out + "}";
+}
+
+std::string candidate_json(const CandidateResult& c) {
+  return "{\"effect\": " + json_string(c.effect) + ", \"component\": " + json_string(c.component) +
+         (c.channel.empty() ? std::string() : ", \"channel\": " + json_string(c.channel)) +
+         ", \"parameters\": " + parameters_json(c.parameters) + ", \"delta_bic\": " + json_number(c.delta_bic) + ", \"delta_bic_calibrated\": " + json_number(c.delta_bic_calibrated) + ", \"prior_penalty\": " + json_number(c.prior_penalty) +
+         ", \"holdout_gain_pct\": " + json_number(c.holdout_gain_pct) + ", \"energy_share_pct\": " +
+         json_number(c.energy_share_pct) + ", \"passed\": " + (c.passed ? "true" : "false") +
+         ", \"reason\": " + json_string(c.reason) + "}";
+}
+
+std::string figures_json(const HoldoutFigures& f) {
+  std::string out = "{\"nrmse\": {";
+  std::size_t k = 0;
+  for (const auto& [name, value] : f.nrmse) out += (k++ ? ", " : "") + json_string(name) + ": " + json_number(value);
+  return out + "}, \"energy_error_pct\": " + (f.energy_error_pct ? json_number(*f.energy_error_pct) : std::string("null")) + "}";
+}
+
+std::string verdict_json(const Verdict& v) {
+  return "{\"effect\": " + json_string(v.effect) + ", \"component\": " + json_string(v.component) +
+         (v.channel.empty() ? std::string() : ", \"channel\": " + json_string(v.channel)) +
+         ", \"parameters\": " + parameters_json(v.parameters) + ", \"indistinguishable\": " +
+         json_list(v.indistinguishable, json_string) + ", \"explanation\": " + json_string(v.explanation) + "}";
+}
+
 }  // namespace
+
+std::string diagnosis_json(const Diagnosis& d, const std::string& revised_model_path) {
+  std::string out = diagnosis_json(d.baselines, d.mismatches);
+  out.erase(out.find_last_of('}'));  // reopen the object
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  out += ",\n  \"candidates\": " + json_list(d.candidates, candidate_json, ",\n    ");
+  out += ",\n  \"verdict\": " + verdict_json(d.verdict);
+  out += ",\n  \"holdout\": {\"before\": " + figures_json(d.holdout_before) + ",\n              \"after\": " +
+         figures_json(d.holdout_after) + "}";
+  out += ",\n  \"revised_model\": " + (revised_model_path.empty() ? std::string("null") : json_string(revised_model_path));
+  out += ",\n  \"seconds\": " + json_number(d.seconds) + ",\n  \"evaluations\": " + std::to_string(d.evaluations) + "\n}\n";
+  return out;
+}
 
 std::string diagnosis_json(const std::vector<Baseline>& baselines, const std::vector<Mismatch>& mismatches) {
   std::string out = "{\n  \"baseline\": {";

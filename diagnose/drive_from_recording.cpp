@@ -1,5 +1,6 @@
 #include "diagnose/drive_from_recording.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -73,6 +74,13 @@ void RecordingDrive::apply(Netlist& netlist, const Library& library) {
   if (!(recording_.time.back() > netlist.settings.start_time))
     throw InputError("the recording ends at or before the model's start time", SourceLoc{recording_.file, 0, 0});
   netlist.settings.stop_time = recording_.time.back();
+  // Output as often as the recording samples: interpolating a 1 s grid to 10 Hz samples leaves a
+  // residual of its own wherever the current changes fast (a launch, a brake).
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < recording_.time.size(); ++k) steps.push_back(recording_.time[k] - recording_.time[k - 1]);
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double typical = steps[steps.size() / 2];
+  if (netlist.settings.interval <= 0 || typical < netlist.settings.interval) netlist.settings.interval = typical;
 }
 
 }  // namespace lever::diagnose

@@ -19,7 +19,8 @@ class RecordingDrive {
   RecordingDrive& operator=(const RecordingDrive&) = delete;
 
   // The NetlistEdit: points every top-level DriveCycle whose output the recording holds at a
-  // temporary CSV of that column, and sets the stop time to the recording's last time.
+  // temporary CSV of that column, sets the stop time to the recording's last time and the
+  // output interval to its median sample spacing when that is finer than the netlist's.
   void apply(Netlist& netlist, const Library& library);
 
   // Columns found to drive an input by apply(); every other column is a measurement.

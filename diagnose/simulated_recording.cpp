@@ -5,10 +5,13 @@
 #include "core/model.hpp"
 #include "diagnose/drive_from_recording.hpp"
 #include "diagnose/signal_error.hpp"
+#include "diagnose/start_from_recording.hpp"
 #include "solvers/simulator.hpp"
 
 namespace lever::diagnose {
 namespace {
+
+constexpr double kDiagnoseRtol = 1e-5;
 
 // The model's column `s` at every recording time.
 std::vector<double> at_times(const Results& results, std::size_t s, const std::vector<double>& times) {
@@ -22,14 +25,33 @@ std::vector<double> at_times(const Results& results, std::size_t s, const std::v
 
 }  // namespace
 
+const std::vector<std::string>& default_context() {
+  static const std::vector<std::string> names{"body.v",   "battery.P", "battery.v",    "battery.T",
+                                              "battery.P_ohmic", "mga.P_dc", "mga.P_loss", "mgb.P_dc",
+                                              "mgb.P_loss", "aux_pump.P_elec"};
+  return names;
+}
+
 SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path,
                                       const std::vector<std::string>& context) {
+  return simulate_recording(model_path, read_recording(recording_path), context);
+}
+
+SimulatedRecording simulate_recording(const std::string& model_path, const Recording& recording,
+                                      const std::vector<std::string>& context, const NetlistEdit& edit) {
   SimulatedRecording out;
-  out.path = recording_path;
-  out.recording = read_recording(recording_path);
+  out.path = recording.file;
+  out.recording = recording;
   const Recording& rec = out.recording;
   RecordingDrive drive(rec);
-  auto model = load_model(model_path, {}, [&](Netlist& n, const Library& l) { drive.apply(n, l); });
+  auto model = load_model(model_path, {}, [&](Netlist& n, const Library& l) {
+    drive.apply(n, l);
+    // Fits difference simulations: at the Volt's 1e-4 a 3 % capacity change moves the SOC less
+    // than the solver's step-to-step scatter moves the current; at 1e-5 the signal is clear.
+    n.settings.rtol = std::min(n.settings.rtol, kDiagnoseRtol);
+    out.started = start_from_recording(rec, n, l);
+    if (edit) edit(n, l);
+  });
   const auto observable = model->observable_variables();
   check_against_model(rec, model->system, observable);
   out.driven.assign(drive.driven().begin(), drive.driven().end());

@@ -19,15 +19,23 @@ struct SimulatedRecording {
   std::vector<std::vector<double>> simulated;   // per measured column, the model at the recording's times
   std::map<std::string, std::vector<double>> context;  // model signals asked for beside them, when the model has them
   std::shared_ptr<const Model> model;           // its structure: where a mismatch sits (mismatch_component)
+  std::vector<std::string> started;             // start parameters taken from the recording (start_from_recording)
 };
+
+// The context every diagnose simulation samples beside the measured columns.
+const std::vector<std::string>& default_context();
 
 // Reads the recording, loads the netlist driven by it, simulates to the recording's end and samples
 // the measured columns and `context` (e.g. body.v, battery.P; the bus voltage and the DC-bus
 // consumers' powers that mismatch_component compares a residual with). Bad recordings and netlists:
 // InputError; solver failure: SolverError.
+// The recording's measured states start the model (start_from_recording), its relative tolerance
+// is at most 1e-5 (finite differences of simulations need it). `edit` changes the
+// netlist further before it is built (a candidate effect of diagnose, inserted).
 SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path,
-                                      const std::vector<std::string>& context = {"body.v", "battery.P", "battery.v",
-                                                                                   "battery.P_ohmic", "mga.P_dc", "mga.P_loss",
-                                                                                   "mgb.P_dc", "mgb.P_loss", "aux_pump.P_elec"});
+                                      const std::vector<std::string>& context = default_context());
+SimulatedRecording simulate_recording(const std::string& model_path, const Recording& recording,
+                                      const std::vector<std::string>& context = default_context(),
+                                      const NetlistEdit& edit = {});
 
 }  // namespace lever::diagnose

@@ -48,7 +48,7 @@ std::string make_recording(const ScratchDirectory& dir, const std::string& name,
                            const std::function<void(std::map<std::string, double>&)>& edit = {}) {
   const std::string raw = dir.file("raw_" + name);
   const auto run = lever::test::run_lever({"simulate", source_path("models/volt_ev.toml"), "--cycle",
-                                           source_path("tests/models/diagnose_cycle_60s.csv"), "--signals",
+                                           source_path("tests/models/diagnose_cycle_60s.csv"), "--rtol", "1e-5", "--signals",
                                            "cycle.v_target,body.v,battery.v,battery.i,battery.T", "-o", raw});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   const Table t = read_csv(raw);
@@ -88,18 +88,25 @@ const lever::diagnose::SignalBaseline& signal(const lever::diagnose::Baseline& b
   return b.signals.front();
 }
 
-TEST(Baseline, ItsOwnRecordingFedBackMatchesToRounding) {
+// The model starts from the recording's pack temperature (a line through its first 10 s, 1e-4 K
+// off the exact start here), which moves the solver's steps and event instants: what is left is
+// the simulation's own tolerance, not a mismatch.
+constexpr double kSolverNrmse = 2e-3;
+constexpr double kSolverEnergyPct = 0.2;
+
+TEST(Baseline, ItsOwnRecordingFedBackMatchesToTheSolverTolerance) {
   const ScratchDirectory dir;
   const auto b = lever::diagnose::run_baseline(source_path("models/volt_ev.toml"), make_recording(dir, "self.csv"));
   EXPECT_EQ(b.driven, (std::vector<std::string>{"cycle.v_target"}));
   ASSERT_EQ(b.signals.size(), 4u);  // body.v, battery.v, battery.i, battery.T: the drive is no measurement
   for (const auto& s : b.signals) {
     EXPECT_EQ(s.figures.samples, 61u) << s.name;
-    EXPECT_LT(s.figures.nrmse, 1e-6) << s.name;
+    if (s.name != "battery.T") EXPECT_LT(s.figures.nrmse, kSolverNrmse) << s.name;
   }
+  EXPECT_LT(signal(b, "battery.T").figures.rmse, 1e-3);  // [K]; its range here is 0.01 K
   ASSERT_TRUE(b.battery_energy_error_pct.has_value());
   EXPECT_GT(b.model_energy, 1e4);  // the pack delivers energy on this cycle: the ratio means something
-  EXPECT_LT(std::abs(*b.battery_energy_error_pct), 1e-6);
+  EXPECT_LT(std::abs(*b.battery_energy_error_pct), kSolverEnergyPct);
 }
 
 TEST(Baseline, MissingSamplesAreSkipped) {
@@ -110,8 +117,8 @@ TEST(Baseline, MissingSamplesAreSkipped) {
   };
   const auto b = lever::diagnose::run_baseline(source_path("models/volt_ev.toml"), make_recording(dir, "gaps.csv", blank_some));
   EXPECT_EQ(signal(b, "battery.v").figures.samples, 41u);  // rows 1, 4, ..., 58 blanked: 20 of 61
-  EXPECT_LT(signal(b, "battery.v").figures.nrmse, 1e-6);
-  EXPECT_LT(std::abs(*b.battery_energy_error_pct), 1e-6);
+  EXPECT_LT(signal(b, "battery.v").figures.nrmse, kSolverNrmse);
+  EXPECT_LT(std::abs(*b.battery_energy_error_pct), kSolverEnergyPct);
 }
 
 TEST(Baseline, CurrentScaledByFivePercentGivesPlusFivePercentEnergy) {
@@ -125,12 +132,12 @@ TEST(Baseline, CurrentScaledByFivePercentGivesPlusFivePercentEnergy) {
   };
   const auto b = lever::diagnose::run_baseline(source_path("models/volt_ev.toml"), make_recording(dir, "scaled.csv", scale));
   ASSERT_TRUE(b.battery_energy_error_pct.has_value());
-  EXPECT_NEAR(*b.battery_energy_error_pct, 5.0, 1e-6);  // (1.05 E - E) / E
+  EXPECT_NEAR(*b.battery_energy_error_pct, 5.0, 1.05 * kSolverEnergyPct);  // (1.05 E - E) / E
   const auto& i = signal(b, "battery.i").figures;
   EXPECT_GT(i.nrmse, 0.0);
   // The error is 0.05*i at every sample, so the RMSE is 5 % of the model current's RMS.
-  EXPECT_NEAR(i.rmse, 0.05 * std::sqrt(sum_i2 / n), 1e-9 * std::sqrt(sum_i2 / n));
-  EXPECT_LT(signal(b, "battery.v").figures.nrmse, 1e-6);  // only the current was changed
+  EXPECT_NEAR(i.rmse, 0.05 * std::sqrt(sum_i2 / n), 0.02 * 0.05 * std::sqrt(sum_i2 / n));
+  EXPECT_LT(signal(b, "battery.v").figures.nrmse, kSolverNrmse);  // only the current was changed
 }
 
 TEST(Baseline, CommandLineWritesTheReport) {

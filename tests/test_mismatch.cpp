@@ -57,7 +57,7 @@ TEST(Mismatch, ItsOwnRecordingFlagsNothing) {
   ASSERT_NE(bin(m, "battery.i", "charging"), nullptr);
   for (const auto& b : m.regions) {
     EXPECT_GT(b.samples, 0u);
-    EXPECT_LT(std::abs(b.mean_normalised), 1e-9) << b.signal << " " << b.bin;
+    EXPECT_LT(std::abs(b.mean_normalised), 1e-3) << b.signal << " " << b.bin;  // the solver's tolerance
   }
 }
 
@@ -102,7 +102,7 @@ TEST(Mismatch, OffsetEverywhereIsFoundEverywhere) {
   ASSERT_EQ(m.time_windows.size(), 1u);
   EXPECT_LE(m.time_windows[0].first, 1.0);
   EXPECT_GE(m.time_windows[0].second, 299.0);
-  EXPECT_NEAR(m.signals[2].flagged_mean * m.signals[2].scale, -kOffset, 1e-6);  // battery.i, third column
+  EXPECT_NEAR(m.signals[2].flagged_mean * m.signals[2].scale, -kOffset, 0.01 * kOffset);  // battery.i, third column
   EXPECT_NE(m.evidence[0].find("simulation above the measurement"), std::string::npos) << m.evidence[0];
 }
 

@@ -102,7 +102,10 @@ TEST(MismatchComponent, ConstantOffsetNamesNone) {
 // A temperature off with the current right is the battery's thermal model, not a load.
 TEST(MismatchComponent, TemperatureAloneIsInTheBattery) {
   const ScratchDirectory dir;
-  const Mismatch m = locate(make_recording(dir, "warm.csv", [](std::map<std::string, double>& r) { r["battery.T"] += 3.0; }));
+  // warming 3 K faster than modelled over the 300 s: an offset from the start would be taken as
+  // the start itself (start_from_recording)
+  const Mismatch m = locate(
+      make_recording(dir, "warm.csv", [](std::map<std::string, double>& r) { r["battery.T"] += 3.0 * r["time"] / 300.0; }));
   ASSERT_EQ(m.flagged, (std::vector<std::string>{"battery.T"}));
   EXPECT_EQ(m.component, "battery") << all(m.evidence);
   EXPECT_NE(m.evidence[0].find("in component battery (battery.T is off by itself"), std::string::npos) << m.evidence[0];

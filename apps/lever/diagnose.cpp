@@ -1,32 +1,36 @@
-// `lever diagnose`: for now its first stages, the baseline of the model against recordings and
-// where in time and operating region they disagree (docs/diagnose.md); the candidate fits of
-// issue 5 come later.
+// `lever diagnose`: the model against recordings, the effect it left out, fitted, inserted and
+// checked on held-out recordings (docs/diagnose.md).
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "apps/lever/diagnose_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "diagnose/baseline.hpp"
+#include "diagnose/diagnosis.hpp"
 #include "diagnose/diagnosis_json.hpp"
-#include "diagnose/mismatch_region.hpp"
 
 namespace lever::cli {
 namespace {
 
 struct DiagnoseArgs {
   std::string model;
-  std::vector<std::string> recordings;
+  std::vector<std::string> recordings, holdouts;
   std::string report;
+  unsigned seed = 1;
 };
 
 std::string figure(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
 }
+
+std::string percent(const std::optional<double>& v) { return v ? figure(*v) + " %" : std::string("n/a"); }
 
 void print_baseline(const diagnose::Baseline& b) {
   std::cout << "baseline: " << b.recording;
@@ -55,33 +59,91 @@ void print_mismatch(const diagnose::Mismatch& m) {
   for (const std::string& e : m.evidence) std::cout << "  mismatch: " << e << "\n";
 }
 
+void print_candidates(const std::vector<diagnose::CandidateResult>& candidates) {
+  std::cout << "candidates (best first):\n";
+  char line[320];
+  for (const diagnose::CandidateResult& c : candidates) {
+    const std::string where = c.channel.empty() ? c.component : c.channel;
+    std::snprintf(line, sizeof line, "  %-6s %-22s %-12s dBIC %9s  held-out %7s %%  %s\n", c.passed ? "PASS" : "fail",
+                  c.effect.c_str(), where.c_str(), figure(c.delta_bic).c_str(), figure(c.holdout_gain_pct).c_str(),
+                  c.reason.c_str());
+    std::cout << line;
+  }
+}
+
+void print_verdict(const diagnose::Diagnosis& d) {
+  std::cout << "verdict: " << d.verdict.effect;
+  if (!d.verdict.component.empty()) std::cout << " in " << d.verdict.component;
+  std::cout << "\n  " << d.verdict.explanation << "\n";
+  if (!d.verdict.indistinguishable.empty()) {
+    std::cout << "  the data fit these as well (a set, not a guess):";
+    for (const std::string& s : d.verdict.indistinguishable) std::cout << " " << s;
+    std::cout << "\n";
+  }
+  std::cout << "  held out: battery-energy error " << percent(d.holdout_before.energy_error_pct) << " -> "
+            << percent(d.holdout_after.energy_error_pct) << "\n";
+}
+
+// A bar on the terminal while the fits run; nothing when standard error is not a terminal.
+std::function<void(int, int, const std::string&)> progress_bar() {
+  if (!::isatty(STDERR_FILENO)) return {};
+  return [](int done, int total, const std::string& what) {
+    constexpr int kWidth = 30;
+    const int filled = total > 0 ? std::min(kWidth, done * kWidth / total) : 0;
+    std::fprintf(stderr, "\r  fitting [%s%s] %3d/%-3d %-50.50s", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), done, total, what.c_str());
+    std::fflush(stderr);
+  };
+}
+
+void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::create_directories(args.report, error);
+  if (error) throw InputError("--report: cannot create '" + args.report + "': " + error.message());
+  const fs::path dir(args.report);
+  std::string revised;
+  if (d.verdict.effect != "none" && d.verdict.effect != "unexplained") {
+    revised = (dir / "model_revised.toml").string();
+    const std::string base = fs::relative(fs::absolute(args.model), fs::absolute(dir)).string();
+    std::vector<std::string> header{"The model as revised by lever diagnose: " + d.verdict.effect + " " + d.revised_where + ".",
+                                    "Run it unchanged: lever simulate " + revised};
+    if (d.revised_edit.added.empty() && d.revised_edit.changed.empty())
+      header.push_back("The model itself was right: the recording's channel " + d.verdict.channel +
+                       " reads the true value plus the fitted offset; this variant only records it.");
+    write_file_atomically(revised, [&](std::ostream& out) { out << diagnose::effect_variant_text(d.revised_edit, base, header); });
+  }
+  write_file_atomically((dir / "diagnosis.json").string(), [&](std::ostream& out) { out << diagnose::diagnosis_json(d, revised); });
+  write_file_atomically((dir / "report.html").string(),
+                        [&](std::ostream& out) { out << diagnosis_report_html(d, args.model); });
+  std::cout << "report: " << (dir / "diagnosis.json").string() << ", " << (dir / "report.html").string()
+            << (revised.empty() ? "" : ", " + revised) << "\n";
+}
+
 }  // namespace
 
 std::function<int()> add_diagnose(CLI::App& app) {
-  auto* cmd = app.add_subcommand("diagnose", "Compare a model with recordings (for now: the baseline errors)");
+  auto* cmd = app.add_subcommand(
+      "diagnose", "Find what a model left out: compare with recordings, fit candidate effects, check on held-out ones");
   auto args = std::make_shared<DiagnoseArgs>();
   cmd->add_option("model", args->model, "netlist (.toml)")->required();
-  cmd->add_option("--recording", args->recordings, "recording CSV: time, then model variables (repeatable)")
+  cmd->add_option("--recording", args->recordings, "recording CSV to fit on: time, then model variables (repeatable)")
       ->required();
-  cmd->add_option("--report", args->report, "directory for diagnosis.json (created if absent)");
+  cmd->add_option("--holdout", args->holdouts, "recording CSV never fitted on; carries the before/after figures (repeatable)");
+  cmd->add_option("--report", args->report, "directory for diagnosis.json, model_revised.toml and report.html");
+  cmd->add_option("--seed", args->seed, "seed of the fits' extra starting points (default 1)");
   return [args]() {
-    std::vector<diagnose::Baseline> baselines;
-    std::vector<diagnose::Mismatch> mismatches;
-    for (const std::string& r : args->recordings) {
-      const diagnose::SimulatedRecording run = diagnose::simulate_recording(args->model, r);  // once for both
-      baselines.push_back(diagnose::run_baseline(run));
-      print_baseline(baselines.back());
-      mismatches.push_back(diagnose::locate_mismatch(run));
-      print_mismatch(mismatches.back());
+    diagnose::DiagnoseRequest request{args->model, args->recordings, args->holdouts, args->seed, progress_bar()};
+    const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
+    if (request.progress) std::fprintf(stderr, "\r%*s\r", 100, "");
+    for (std::size_t r = 0; r < d.baselines.size(); ++r) {
+      print_baseline(d.baselines[r]);
+      print_mismatch(d.mismatches[r]);
     }
-    if (!args->report.empty()) {
-      std::error_code error;
-      std::filesystem::create_directories(args->report, error);
-      if (error) throw InputError("--report: cannot create '" + args->report + "': " + error.message());
-      const std::string json = diagnose::diagnosis_json(baselines, mismatches);
-      write_file_atomically((std::filesystem::path(args->report) / "diagnosis.json").string(),
-                            [&](std::ostream& out) { out << json; });
-    }
+    if (args->holdouts.empty()) std::cout << "no --holdout recording: the held-out gate is skipped\n";
+    print_candidates(d.candidates);
+    print_verdict(d);
+    if (!args->report.empty()) write_report(*args, d);
     return 0;
   };
 }

@@ -1,6 +1,8 @@
 // What one plot shows, in display units, ready to draw: the renderer knows nothing of models.
 #pragma once
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -14,6 +16,7 @@ struct Curve {
 struct LineFigure {
   std::string title, x_label, y_label, right_label;
   std::vector<Curve> left, right;  // right empty: one y axis
+  std::vector<std::pair<double, double>> bands;  // x ranges shaded behind the curves (flagged windows)
 };
 
 // A loss map's efficiency at each grid node, for the shading under the operating points.
@@ -39,6 +42,15 @@ struct BarFigure {
   std::vector<double> values;
 };
 
-using Figure = std::variant<LineFigure, MapFigure, BarFigure>;
+// A value per cell of a rectangular grid (a residual binned over an operating region), shaded on a
+// scale symmetric about zero; cells without data are left blank.
+struct HeatFigure {
+  std::string title, x_label, y_label, value_label;
+  std::vector<double> x_edges, y_edges;  // increasing; cells between consecutive edges
+  std::vector<double> values;            // values[i * (y_edges.size() - 1) + j]; NaN: no data
+  std::vector<std::size_t> counts;       // samples behind each value, same layout
+};
+
+using Figure = std::variant<LineFigure, MapFigure, BarFigure, HeatFigure>;
 
 }  // namespace lever::cli

@@ -1,4 +1,5 @@
-// One figure as one <svg> element: time series, operating points over an efficiency map, bars.
+// One figure as one <svg> element: time series, operating points over an efficiency map, bars,
+// a heat map.
 #pragma once
 #include "apps/lever/plot_figure.hpp"
 #include "apps/lever/svg_writer.hpp"
@@ -16,5 +17,6 @@ void render_lines(SvgWriter& svg, const LineFigure& figure, double height, bool 
 void render_map(SvgWriter& svg, const MapFigure& figure, double height, bool nested, double y);
 void render_bars(SvgWriter& svg, const BarFigure& figure, double height, bool nested, double y);
 double bars_height(const BarFigure& figure);
+void render_heat(SvgWriter& svg, const HeatFigure& figure, double height, bool nested, double y);
 
 }  // namespace lever::cli

@@ -27,7 +27,7 @@ inline std::string make_volt_recording(const ScratchDirectory& dir, const std::s
                                        std::vector<std::string> recorded = {}) {
   const std::string raw = dir.file("raw_" + name);
   const auto run = run_lever({"simulate", source_path("models/volt_ev.toml"), "--cycle",
-                              source_path("tests/models/diagnose_cycle_300s.csv"), "--signals", signal_list(signals),
+                              source_path("tests/models/diagnose_cycle_300s.csv"), "--rtol", "1e-5", "--signals", signal_list(signals),
                               "-o", raw});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   if (recorded.empty()) recorded = signals;

@@ -1,0 +1,201 @@
+#include "apps/lever/diagnose_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "apps/lever/diagnose_figures.hpp"
+#include "apps/lever/plot_render.hpp"
+#include "apps/lever/svg_writer.hpp"
+
+namespace lever::cli {
+namespace {
+
+const char* kStyle =
+    "body{font-family:Helvetica,Arial,sans-serif;margin:24px;color:#222;background:#fafafa;max-width:940px}"
+    "svg.plot{display:block;margin:0 0 18px 0;border:1px solid #ddd;background:#fff}"
+    "table{border-collapse:collapse;font-size:13px;margin:0 0 18px 0}"
+    "td,th{border-bottom:1px solid #ddd;padding:3px 10px;text-align:left;vertical-align:top}"
+    "td.num{text-align:right;font-variant-numeric:tabular-nums}"
+    "td.passed{color:#2b8a3e;font-weight:bold}td.failed{color:#b2182b}"
+    "p.verdict{font-size:15px}";
+
+// A figure for a table; NaN and infinities (no data) read "n/a", never "nan".
+std::string number(double v, const char* format = "%.4g") {
+  if (!std::isfinite(v)) return "n/a";
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+std::string parameter_text(const diagnose::FittedParameter& p) {
+  return p.name + " = " + number(p.value) + " \u00b1 " + number(p.sigma, "%.2g") + (p.unit.empty() ? "" : " " + p.unit);
+}
+
+std::string parameters_text(const std::vector<diagnose::FittedParameter>& parameters) {
+  std::string out;
+  for (const diagnose::FittedParameter& p : parameters) out += (out.empty() ? "" : "; ") + parameter_text(p);
+  return out.empty() ? "none" : out;
+}
+
+void row(SvgWriter& html, const std::vector<std::string>& cells, const std::vector<bool>& numeric = {},
+         const Attributes& attributes = {}) {
+  html.open("tr", attributes);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    html.text("td", k < numeric.size() && numeric[k] ? Attributes{{"class", "num"}} : Attributes{}, cells[k]);
+  html.close();
+}
+
+void header(SvgWriter& html, const std::vector<std::string>& heads) {
+  html.open("tr");
+  for (const std::string& h : heads) html.text("th", {}, h);
+  html.close();
+}
+
+void holdout_table(SvgWriter& html, const diagnose::Diagnosis& d) {
+  std::vector<std::string> signals;
+  for (const auto* figures : {&d.holdout_before, &d.holdout_after})
+    for (const auto& [name, value] : figures->nrmse)
+      if (std::find(signals.begin(), signals.end(), name) == signals.end()) signals.push_back(name);
+  if (signals.empty() && !d.holdout_before.energy_error_pct) {
+    html.text("p", {}, "No held-out recordings: no before/after figures.");
+    return;
+  }
+  const auto nrmse = [](const diagnose::HoldoutFigures& f, const std::string& s) {
+    const auto it = f.nrmse.find(s);
+    return it == f.nrmse.end() ? std::string("n/a") : number(it->second);
+  };
+  const auto energy = [](const diagnose::HoldoutFigures& f) {
+    return f.energy_error_pct ? number(*f.energy_error_pct, "%.3g") + " %" : std::string("n/a");
+  };
+  html.open("table", {{"class", "holdout"}});
+  header(html, {"held-out figure", "model as written", "revised model"});
+  for (const std::string& s : signals)
+    row(html, {"NRMSE " + s, nrmse(d.holdout_before, s), nrmse(d.holdout_after, s)}, {false, true, true},
+        {{"data-signal", s}});
+  row(html, {"battery-energy error", energy(d.holdout_before), energy(d.holdout_after)}, {false, true, true});
+  html.close();
+}
+
+void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  const diagnose::Verdict& v = d.verdict;
+  html.text("h2", {}, "Verdict");
+  html.text("p", {{"class", "verdict"}}, v.explanation);
+  html.open("table", {{"class", "verdict"}});
+  row(html, {"effect", v.effect});
+  if (!v.component.empty()) row(html, {"component", v.component});
+  if (!v.channel.empty()) row(html, {"channel", v.channel});
+  if (!v.parameters.empty()) row(html, {"parameters", parameters_text(v.parameters)});
+  if (!v.indistinguishable.empty()) {
+    std::string set;
+    for (const std::string& s : v.indistinguishable) set += (set.empty() ? "" : ", ") + s;
+    row(html, {"fit the data as well", set});
+  }
+  html.close();
+  html.text("h3", {}, "Held-out figures, before and after");
+  holdout_table(html, d);
+}
+
+void time_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  html.text("h2", {}, "Residual over time");
+  html.text("p", {}, "Measured minus simulated (model as written); shaded: the flagged mismatch windows.");
+  for (const diagnose::RecordingTraces& t : d.traces) {
+    if (t.held_out) continue;
+    html.text("h3", {}, t.file);
+    for (const LineFigure& f : residual_figures(t)) render_figure(html, f);
+  }
+}
+
+std::vector<std::string> flagged_signals(const diagnose::Diagnosis& d) {
+  std::vector<std::string> out;
+  for (const diagnose::Mismatch& m : d.mismatches)
+    for (const std::string& s : m.flagged)
+      if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  return out;
+}
+
+void region_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  html.text("h2", {}, "Residual over the operating region");
+  const std::vector<std::string> flagged = flagged_signals(d);
+  if (flagged.empty()) html.text("p", {}, "No signal was flagged in the fitting recordings.");
+  for (const std::string& s : flagged) render_figure(html, region_figure(d.traces, s));
+  bool any = false;
+  for (const diagnose::Mismatch& m : d.mismatches) any = any || !m.regions.empty();
+  if (!any) return;
+  html.text("h3", {}, "Region bins");
+  html.open("table", {{"class", "regions"}});
+  header(html, {"recording", "signal", "bin", "mean residual", "mean residual [% of scale]", "samples"});
+  for (const diagnose::Mismatch& m : d.mismatches)
+    for (const diagnose::RegionBin& b : m.regions) {
+      const DisplayUnit unit = display_unit(b.signal);  // a residual: scaled, never offset
+      const std::string residual = number(b.mean_residual / unit.scale) + (unit.label.empty() ? "" : " " + unit.label);
+      row(html,
+          {m.recording, b.signal, b.bin, residual, number(100 * b.mean_normalised, "%.3g"), std::to_string(b.samples)},
+          {false, false, false, true, true, true});
+    }
+  html.close();
+}
+
+void holdout_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  html.text("h2", {}, "Held-out recordings, before and after");
+  bool any = false;
+  for (const diagnose::RecordingTraces& t : d.traces) {
+    if (!t.held_out) continue;
+    any = true;
+    html.text("h3", {}, t.file);
+    for (const LineFigure& f : holdout_figures(t)) render_figure(html, f);
+  }
+  if (!any) html.text("p", {}, "No held-out recordings.");
+}
+
+void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  html.text("h2", {}, "Candidates");
+  if (d.candidates.empty()) {
+    html.text("p", {}, "No candidate effects were fitted.");
+    return;
+  }
+  html.open("table", {{"class", "candidates"}});
+  header(html, {"effect", "component", "channel", "parameters", "delta BIC", "held-out gain [%]",
+                "energy share [%]", "gates", "reason"});
+  for (const diagnose::CandidateResult& c : d.candidates) {
+    html.open("tr", {{"class", "candidate"}, {"data-effect", c.effect}});
+    html.text("td", {}, c.effect);
+    html.text("td", {}, c.component);
+    html.text("td", {}, c.channel);
+    html.text("td", {}, parameters_text(c.parameters));
+    html.text("td", {{"class", "num"}}, number(c.delta_bic, "%.1f"));
+    html.text("td", {{"class", "num"}}, number(c.holdout_gain_pct, "%.3g"));
+    html.text("td", {{"class", "num"}}, number(c.energy_share_pct, "%.3g"));
+    html.text("td", {{"class", c.passed ? "passed" : "failed"}}, c.passed ? "passed" : "failed");
+    html.text("td", {}, c.reason);
+    html.close();
+  }
+  html.close();
+}
+
+}  // namespace
+
+std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::string& model_path) {
+  SvgWriter html;
+  html.raw("<!DOCTYPE html>\n");
+  html.open("html", {{"lang", "en"}});
+  html.open("head");
+  html.empty("meta", {{"charset", "utf-8"}});
+  html.text("title", {}, model_path + " - lever diagnose");
+  html.open("style");
+  html.raw(std::string(kStyle) + "\n");
+  html.close();
+  html.close();
+  html.open("body");
+  html.text("h1", {}, "lever diagnose: " + model_path);
+  verdict_section(html, d);
+  time_section(html, d);
+  region_section(html, d);
+  holdout_section(html, d);
+  candidates_section(html, d);
+  html.close();
+  html.close();
+  return html.str();
+}
+
+}  // namespace lever::cli

@@ -1,0 +1,344 @@
+#include "diagnose/candidates.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "core/parameter_scope.hpp"
+
+namespace lever::diagnose {
+namespace {
+
+// An added load or drag must move the battery energy by at least this much to be named, [%].
+constexpr double kEnergyShareFloor = 1.0;
+// A resistance factor within this of 1 over the recorded temperatures is calibration too.
+constexpr double kResistanceTolerance = 0.10;
+constexpr double kGradeFloor = 0.002;          // 0.2 %: ~35 N on the Volt, a quarter of its rolling resistance
+constexpr double kOffsetFloorOfRange = 0.002;  // 0.2 % of a channel's range
+constexpr double kGasConstant = 8.314462618;
+
+std::string percent_text(double fraction) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
+
+// Immaterial when every relative change value/none - 1 is within the tolerance.
+std::function<std::string(const std::vector<double>&, const EffectSize&)> relative_change(std::vector<double> none) {
+  return [none](const std::vector<double>& v, const EffectSize&) -> std::string {
+    double largest = 0.0;
+    for (std::size_t k = 0; k < v.size(); ++k) largest = std::max(largest, std::abs(v[k] / none[k] - 1.0));
+    if (largest >= kParameterTolerance) return "";
+    return "a change of " + percent_text(largest) + ", within the model's " + percent_text(kParameterTolerance) +
+           " parameter tolerance";
+  };
+}
+
+std::string energy_share_check(const EffectSize& size) {
+  if (std::abs(size.energy_share_pct) >= kEnergyShareFloor) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, "moves the battery energy by %.2f %%, under %.0f %%", size.energy_share_pct,
+                kEnergyShareFloor);
+  return text;
+}
+
+void set_priors(Candidate& c, const std::vector<double>& widths) {
+  for (std::size_t j = 0; j < widths.size(); ++j) c.parameters[j].prior = widths[j];
+}
+
+const ComponentType& type_of(const Model& model, const InstanceDecl& instance) {
+  const ComponentType* type = model.library.find(instance.type);
+  if (!type) throw InputError("unknown component type '" + instance.type + "'", instance.type_where, instance.name);
+  return *type;
+}
+
+// The instance whose output drives `input` ("body.grade"), if one net joins them.
+const InstanceDecl* driver_of(const Model& model, const std::string& input) {
+  for (const ConnectionDecl& net : model.netlist.connections) {
+    bool has = false;
+    for (const PortRefDecl& e : net.ends) has = has || e.path == input;
+    if (!has) continue;
+    for (const PortRefDecl& e : net.ends) {
+      if (e.path == input) continue;
+      const std::string name = e.path.substr(0, e.path.find('.'));
+      for (const InstanceDecl& i : model.netlist.components)
+        if (i.name == name) return &i;
+    }
+  }
+  return nullptr;
+}
+
+void add_motor_drag(const Model& model, const std::string& motor, std::vector<Candidate>& out) {
+  Candidate c;
+  c.effect = "drag_torque";
+  c.component = motor;
+  c.where = "on " + motor + "'s shaft";
+  c.parameters = {{"c0", "N*m", 0.0, 0.0, 20.0, 1.0},
+                  {"c1", "N*m*s/rad", 0.0, 0.0, 0.5, 0.005},
+                  {"c2", "N*m*s^2/rad^2", 0.0, 0.0, 1e-3, 1e-5}};
+  const std::string name = "fitted_drag_" + motor;
+  c.edit = [motor, name](const std::vector<double>& v) {
+    EffectEdit e;
+    e.added.push_back({name, "DragTorque", {{"c0", v[0]}, {"c1", v[1]}, {"c2", v[2]}},
+                       "lever diagnose: drag_torque on " + motor + "'s shaft"});
+    e.nets.push_back({name + "_shaft", {motor + ".flange", name + ".flange"}});
+    return e;
+  };
+  set_priors(c, {3.0, 0.01, 2e-5});  // a few N*m of spin loss at most speeds
+  c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
+  (void)model;
+  out.push_back(std::move(c));
+}
+
+// The motor's loss map scaled (its level is modelled, not measured): a calibration parameter,
+// and an effect of its own when the losses are off by more than the tolerance.
+void add_motor_losses(const Model& model, const std::string& motor, std::vector<Candidate>& out) {
+  Candidate c;
+  c.effect = "loss_map_error";
+  c.component = motor;
+  c.where = motor + "'s loss map";
+  const double scale = instance_parameter(model, motor, "loss_scale");
+  c.parameters = {{"loss_scale", "", scale, 0.3 * scale, 3.0 * scale, 0.1 * scale, true}};
+  set_priors(c, {0.15 * scale});
+  c.edit = [motor](const std::vector<double>& v) {
+    EffectEdit e;
+    e.changed.push_back({motor, "loss_scale", v[0], "lever diagnose: loss_map_error"});
+    return e;
+  };
+  c.immaterial = relative_change({scale});
+  out.push_back(std::move(c));
+}
+
+void add_battery_effects(const Model& model, const InstanceDecl& battery, const ComponentType& type,
+                         std::vector<Candidate>& out) {
+  const std::string b = battery.name;
+  {
+    Candidate c;
+    c.effect = "constant_load";
+    c.component = b;
+    c.where = "across " + b + "'s terminals";
+    c.parameters = {{"P", "W", 0.0, 0.0, 10000.0, 500.0}};
+    set_priors(c, {2000.0});
+    c.edit = [b](const std::vector<double>& v) {
+      EffectEdit e;
+      e.added.push_back({"fitted_load", "ConstantLoad", {{"P", v[0]}}, "lever diagnose: constant_load on " + b + "'s bus"});
+      e.nets.push_back({"fitted_load_p", {b + ".p", "fitted_load.p"}});
+      e.nets.push_back({"fitted_load_n", {b + ".n", "fitted_load.n"}});
+      return e;
+    };
+    c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
+    out.push_back(std::move(c));
+  }
+  if (const PortDecl* t = type.find_port("temperature"); t && t->domain == "output") {
+    Candidate c;
+    c.effect = "thermostatic_load";
+    c.component = b;
+    c.where = "across " + b + "'s terminals, switched by " + b + ".temperature";
+    c.parameters = {{"P_on", "W", 0.0, 0.0, 10000.0, 500.0},
+                    {"T_on", "K", 308.15, 233.15, 353.15, 0.25},
+                    {"T_off", "K", 303.15, 233.15, 353.15, 0.25}};
+    c.switching_thresholds = true;
+    set_priors(c, {3000.0});
+    c.edit = [b](const std::vector<double>& v) {
+      EffectEdit e;
+      e.added.push_back({"fitted_thermostatic", "ThermostaticLoad", {{"P_on", v[0]}, {"T_on", v[1]}, {"T_off", v[2]}},
+                         "lever diagnose: thermostatic_load switched by " + b + ".temperature"});
+      e.nets.push_back({"fitted_thermostatic_p", {b + ".p", "fitted_thermostatic.p"}});
+      e.nets.push_back({"fitted_thermostatic_n", {b + ".n", "fitted_thermostatic.n"}});
+      e.nets.push_back({"fitted_thermostatic_T", {b + ".temperature", "fitted_thermostatic.T"}});
+      return e;
+    };
+    c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
+    out.push_back(std::move(c));
+  }
+  if (type.find_parameter("r_Ea_extra") && type.find_parameter("r_scale")) {
+    Candidate c;
+    c.effect = "resistance_temperature";
+    c.component = b;
+    c.where = b + "'s cell resistance";
+    const double scale = instance_parameter(model, b, "r_scale");
+    const double ea = instance_parameter(model, b, "r_Ea_extra");
+    const double t_ref = instance_parameter(model, b, "r_T_ref");
+    c.parameters = {{"r_Ea_extra", "J/mol", ea, 0.0, 80000.0, 10000.0}, {"r_scale", "", scale, 0.3, 4.0, 0.1}};
+    c.first_required = true;  // r_scale alone is no temperature effect
+    set_priors(c, {30000.0, 0.2 * scale});
+    c.parameters[1].calibrates = true;
+    c.edit = [b](const std::vector<double>& v) {
+      EffectEdit e;
+      e.changed.push_back({b, "r_Ea_extra", v[0], "lever diagnose: resistance_temperature"});
+      e.changed.push_back({b, "r_scale", v[1], ""});
+      return e;
+    };
+    c.immaterial = [ea, scale, t_ref](const std::vector<double>& v, const EffectSize& s) -> std::string {
+      auto factor = [&](double e, double k, double T) { return k * std::exp(e / kGasConstant * (1.0 / T - 1.0 / t_ref)); };
+      double largest = 0.0;
+      for (double T : {s.coldest_temperature, s.warmest_temperature})
+        largest = std::max(largest, std::abs(factor(v[0], v[1], T) / factor(ea, scale, T) - 1.0));
+      if (largest >= kResistanceTolerance) return "";
+      return "changes the resistance by at most " + percent_text(largest) + " over the recorded temperatures, within " +
+             percent_text(kResistanceTolerance);
+    };
+    out.push_back(std::move(c));
+  }
+  if (type.find_parameter("Q_cell")) {
+    Candidate c;
+    c.effect = "capacity_error";
+    c.component = b;
+    c.where = b + "'s usable capacity";
+    const double q = instance_parameter(model, b, "Q_cell");
+    c.parameters = {{"Q_cell", "A*s", q, 0.5 * q, 1.5 * q, 0.1 * q, true}};
+    set_priors(c, {0.15 * q});
+    c.edit = [b](const std::vector<double>& v) {
+      EffectEdit e;
+      e.changed.push_back({b, "Q_cell", v[0], "lever diagnose: capacity_error"});
+      return e;
+    };
+    c.immaterial = relative_change({q});
+    out.push_back(std::move(c));
+  }
+}
+
+void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<Candidate>& out) {
+  const std::string v = body.name;
+  {
+    Candidate c;
+    c.effect = "mass_error";
+    c.component = v;
+    c.where = v + "'s mass";
+    const double m = instance_parameter(model, v, "m");
+    c.parameters = {{"m", "kg", m, 0.6 * m, 1.6 * m, 0.08 * m, true}};
+    set_priors(c, {0.15 * m});
+    c.edit = [v](const std::vector<double>& x) {
+      EffectEdit e;
+      e.changed.push_back({v, "m", x[0], "lever diagnose: mass_error"});
+      return e;
+    };
+    c.immaterial = relative_change({m});
+    out.push_back(std::move(c));
+  }
+  {
+    Candidate c;
+    c.effect = "road_load_error";
+    c.component = v;
+    c.where = v + "'s road load";
+    const double f0 = instance_parameter(model, v, "F0"), f1 = instance_parameter(model, v, "F1"),
+                 f2 = instance_parameter(model, v, "F2");
+    c.parameters = {{"F0", "N", f0, 0.3 * f0, 2.5 * f0, 0.1 * f0, true},
+                    {"F1", "N*s/m", f1, 0.0, 4.0 * f1 + 10.0, 0.15 * f1 + 0.5, true},
+                    {"F2", "N*s^2/m^2", f2, 0.3 * f2, 2.5 * f2, 0.1 * f2, true}};
+    set_priors(c, {0.2 * f0, 0.2 * f1 + 0.5, 0.2 * f2});  // coast-down coefficients rarely miss by more
+    c.edit = [v](const std::vector<double>& x) {
+      EffectEdit e;
+      e.changed.push_back({v, "F0", x[0], "lever diagnose: road_load_error"});
+      e.changed.push_back({v, "F1", x[1], ""});
+      e.changed.push_back({v, "F2", x[2], ""});
+      return e;
+    };
+    // judged on the road-load force at 30, 60 and 100 km/h, the speeds where it is measured
+    c.immaterial = [f0, f1, f2](const std::vector<double>& x, const EffectSize&) -> std::string {
+      double largest = 0.0;
+      for (double kph : {30.0, 60.0, 100.0}) {
+        const double s = kph / 3.6;
+        largest = std::max(largest, std::abs((x[0] + x[1] * s + x[2] * s * s) / (f0 + f1 * s + f2 * s * s) - 1.0));
+      }
+      if (largest >= kParameterTolerance) return "";
+      return "changes the road-load force by at most " + percent_text(largest) + ", within the model's " +
+             percent_text(kParameterTolerance) + " tolerance";
+    };
+    out.push_back(std::move(c));
+  }
+  const InstanceDecl* source = driver_of(model, v + ".grade");
+  if (source && source->type == "Constant") {
+    Candidate c;
+    c.effect = "grade";
+    c.component = v;
+    c.where = "a constant grade under " + v + " (in place of " + source->name + ")";
+    c.parameters = {{"grade", "", 0.0, -0.15, 0.15, 0.01}};
+    set_priors(c, {0.05});
+    const std::string replaced = source->name;
+    c.edit = [v, replaced](const std::vector<double>& x) {
+      EffectEdit e;
+      e.removed.push_back(replaced);
+      e.added.push_back({"fitted_grade", "Grade", {{"grade", x[0]}}, "lever diagnose: grade, in place of " + replaced});
+      e.nets.push_back({"fitted_grade", {"fitted_grade.y", v + ".grade"}});
+      return e;
+    };
+    c.immaterial = [](const std::vector<double>& x, const EffectSize&) -> std::string {
+      if (std::abs(x[0]) >= kGradeFloor) return "";
+      return "a grade of " + percent_text(x[0]) + ", under " + percent_text(kGradeFloor);
+    };
+    out.push_back(std::move(c));
+  }
+}
+
+void add_regen_limit(const Model& model, const InstanceDecl& limit, std::vector<Candidate>& out) {
+  Candidate c;
+  c.effect = "regen_limit";
+  c.component = limit.name;
+  c.where = limit.name + "'s regeneration cap";
+  const double tau = instance_parameter(model, limit.name, "tau_abs");
+  c.parameters = {{"tau_abs", "N*m", tau, 0.05 * tau, 1.5 * tau, 0.1 * tau, true}};
+  set_priors(c, {0.4 * tau});
+  const std::string r = limit.name;
+  c.edit = [r](const std::vector<double>& x) {
+    EffectEdit e;
+    e.changed.push_back({r, "tau_abs", x[0], "lever diagnose: regen_limit"});
+    return e;
+  };
+  c.immaterial = relative_change({tau});
+  out.push_back(std::move(c));
+}
+
+void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
+  Candidate c;
+  c.effect = "sensor_offset";
+  c.channel = channel.name;
+  c.component = channel.name.substr(0, channel.name.find('.'));
+  c.where = "in the measured channel " + channel.name;
+  const double r = channel.range > 0 ? channel.range : 1.0;
+  c.parameters = {{"offset", "", 0.0, -0.1 * r, 0.1 * r, 0.01 * r}};
+  set_priors(c, {0.02 * r});
+  // An offset smaller than the channel's own noise is a calibration of the sensor, not a fault.
+  const double floor = std::max(kOffsetFloorOfRange * r, channel.noise);
+  c.immaterial = [r, floor](const std::vector<double>& x, const EffectSize&) -> std::string {
+    if (std::abs(x[0]) >= floor) return "";
+    char text[160];
+    std::snprintf(text, sizeof text, "an offset of %.3g (%.2f %% of the channel's range), under the larger of its noise and %.1f %% of its range (%.3g)",
+                  std::abs(x[0]), 100.0 * std::abs(x[0]) / r, 100.0 * kOffsetFloorOfRange, floor);
+    return text;
+  };
+  out.push_back(std::move(c));
+}
+
+}  // namespace
+
+double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter) {
+  for (const InstanceDecl& i : model.netlist.components) {
+    if (i.name != instance) continue;
+    const ComponentType& type = type_of(model, i);
+    ExprPool pool;
+    ComponentType root;
+    root.name = "netlist";
+    InstanceDecl root_instance;
+    ParameterScope root_scope(root, root_instance, "", nullptr, pool);
+    ParameterScope scope(type, i, instance, &root_scope, pool);
+    return scope.number(parameter, i.where);
+  }
+  throw InputError("no instance '" + instance + "' in the model");
+}
+
+std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels) {
+  std::vector<Candidate> out;
+  for (const InstanceDecl& i : model.netlist.components)
+    if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, i.name, out);
+  for (const InstanceDecl& i : model.netlist.components) {
+    const ComponentType& type = type_of(model, i);
+    if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
+    if (i.type == "VehicleBody") add_body_effects(model, i, out);
+    if (i.type == "RegenLimit") add_regen_limit(model, i, out);
+  }
+  for (const ChannelRange& c : offset_channels) add_offset(c, out);
+  return out;
+}
+
+}  // namespace lever::diagnose

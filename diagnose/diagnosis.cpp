@@ -1,0 +1,218 @@
+#include "diagnose/diagnosis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "diagnose/candidates.hpp"
+#include "diagnose/channel_weights.hpp"
+#include "diagnose/diagnosis_figures.hpp"
+#include "diagnose/effect_fit.hpp"
+#include "diagnose/evidence.hpp"
+#include "diagnose/gates.hpp"
+#include "diagnose/mismatch_component.hpp"
+#include "diagnose/recording_set.hpp"
+#include "diagnose/signal_error.hpp"
+#include "diagnose/switching_thresholds.hpp"
+
+namespace lever::diagnose {
+namespace {
+
+constexpr double kThresholdResolution = 0.25;  // [K] the grid switching_thresholds starts from
+
+std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) {
+  std::vector<FittedParameter> out;
+  for (std::size_t j = 0; j < c.parameters.size(); ++j)
+    out.push_back({c.parameters[j].name, c.parameters[j].unit, fit.values[j], fit.sigma[j]});
+  return out;
+}
+
+}  // namespace
+
+Diagnosis run_diagnosis(const DiagnoseRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  Diagnosis d;
+  const RecordingSet fitting(request.model, request.recordings);
+  const RecordingSet holdout(request.model, request.holdouts);
+  int done = 0, total = 0;
+  auto tick = [&](const std::string& what) {
+    ++done;
+    if (request.progress) request.progress(done, std::max(total, done), what);
+  };
+
+  const std::vector<SimulatedRecording> base_runs = fitting.simulate();
+  const std::vector<SimulatedRecording> hold_runs = holdout.simulate();
+  for (const SimulatedRecording& run : base_runs) {
+    d.baselines.push_back(run_baseline(run));
+    d.mismatches.push_back(locate_mismatch(run));
+    std::vector<SignalMismatch> flagged;
+    for (const SignalMismatch& s : d.mismatches.back().signals)
+      if (!s.windows.empty()) flagged.push_back(s);
+    const ComponentAttribution a = attribute_component(run, flagged);
+    d.mismatches.back().component = a.component;
+    if (!a.evidence.empty()) d.mismatches.back().evidence.push_back(a.evidence);
+  }
+  const ChannelSigma sigma = channel_sigma(base_runs, d.mismatches);
+  const Residuals baseline = weighted_residuals(base_runs, sigma);
+  const Residuals hold_baseline = weighted_residuals(hold_runs, sigma);
+  const double base_energy = simulated_battery_energy(base_runs);
+  EffectSize size;
+  size.coldest_temperature = INFINITY, size.warmest_temperature = -INFINITY;
+  for (const SimulatedRecording& run : base_runs)
+    if (auto T = run.context.find("battery.T"); T != run.context.end())
+      for (double x : T->second) size.coldest_temperature = std::min(size.coldest_temperature, x),
+                                 size.warmest_temperature = std::max(size.warmest_temperature, x);
+
+  std::vector<Candidate> library = candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches));
+  for (const Candidate& c : library)
+    if (c.edit) total += static_cast<int>(c.parameters.size()) + 3;
+  const FitSetup setup{fitting, sigma, base_runs, baseline, tick};
+
+  struct Scored {
+    Candidate candidate;
+    EffectFit fit;
+    CandidateResult result = {};
+    std::vector<SimulatedRecording> hold_runs = {};
+    bool in_sample = false;  // passed the in-sample gates
+  };
+  // Sensitivities of every candidate at the model as written (thermostatic ones at their thresholds).
+  struct Prepared {
+    const Candidate* candidate;
+    std::vector<double> start;
+    std::vector<std::vector<double>> columns;
+  };
+  std::vector<Prepared> prepared;
+  for (const Candidate& c : library) {
+    std::vector<double> start;
+    for (const FreeParameter& p : c.parameters) start.push_back(p.none);
+    if (c.switching_thresholds) {
+      const SwitchingFit s = switching_thresholds(base_runs, c.component);
+      if (!s.found) continue;
+      start[1] = s.T_on, start[2] = s.T_off;
+    }
+    prepared.push_back({&c, start, sensitivities(setup, c, start)});
+  }
+  // The model's own parameters within their tolerance: what every candidate is judged against.
+  auto calibration_without = [&](const Candidate* own) {
+    Calibration cal;
+    for (const Prepared& p : prepared)
+      for (std::size_t j = 0; j < p.candidate->parameters.size(); ++j) {
+        const FreeParameter& f = p.candidate->parameters[j];
+        if (!f.calibrates || p.candidate == own || p.columns[j].empty()) continue;
+        cal.columns.push_back(&p.columns[j]);
+        cal.lo.push_back(-kParameterTolerance * std::abs(f.none) / f.step);
+        cal.hi.push_back(kParameterTolerance * std::abs(f.none) / f.step);
+      }
+    return cal;
+  };
+  Residuals calibrated_baseline = baseline;
+  calibrated_baseline.r = calibration_without(nullptr).calibrated(baseline.r);
+
+  // What a fit earns: its figures and the in-sample gates.
+  auto judge = [&](Scored& s) {
+    const Candidate& c = s.candidate;
+    if (c.switching_thresholds)
+      for (int j : {1, 2})
+        if (!std::isnan(s.fit.sigma[j])) s.fit.sigma[j] = std::max(s.fit.sigma[j], kThresholdResolution);
+    CandidateResult& r = s.result;
+    r = CandidateResult{};
+    r.effect = c.effect, r.component = c.component, r.channel = c.channel;
+    r.parameters = reported(c, s.fit);
+    int k = 0;
+    for (bool a : s.fit.active) k += a;
+    r.delta_bic = delta_bic(baseline, s.fit.residuals, k);
+    r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k);
+    for (std::size_t j = 0; j < c.parameters.size(); ++j)
+      if (c.parameters[j].prior > 0 && s.fit.active[j])
+        r.prior_penalty += std::pow((s.fit.values[j] - c.parameters[j].none) / c.parameters[j].prior, 2);
+    size.energy_share_pct = c.edit ? 100.0 * (simulated_battery_energy(s.fit.runs) - base_energy) / std::abs(base_energy) : 0.0;
+    r.energy_share_pct = size.energy_share_pct;
+    const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
+    r.reason = in.reason;
+    s.in_sample = in.passed;
+  };
+  const auto score = [](const Scored& s) { return s.result.delta_bic + s.result.prior_penalty; };
+  std::vector<Scored> scored;
+  for (const Prepared& p : prepared) {
+    const Candidate& c = *p.candidate;
+    Scored s{c, fit_effect(setup, c, p.columns, p.start, calibration_without(&c), calibrated_baseline,
+                           kGateSettings.screen_fraction, kGateSettings.max_iterations)};
+    judge(s);
+    scored.push_back(std::move(s));
+  }
+  // The front runner once more from a seeded start (fits of several parameters may have more
+  // than one minimum), before the held-out gate sees it.
+  Scored* front = nullptr;
+  for (Scored& s : scored)
+    if (s.in_sample && (!front || score(s) < score(*front))) front = &s;
+  if (front) {
+    front->fit = restart_fit(setup, front->candidate, front->fit, calibration_without(&front->candidate), request.seed,
+                             kGateSettings.max_iterations);
+    judge(*front);
+  }
+  for (Scored& s : scored) {
+    const Candidate& c = s.candidate;
+    CandidateResult& r = s.result;
+    if (!s.in_sample) continue;
+    if (holdout.empty()) {
+      r.passed = true;
+      r.reason = "passed; no held-out recording to confirm it";
+      continue;
+    }
+    // the held-out gate: the fitted effect, unchanged, on recordings it never saw
+    const double offset = c.edit ? 0.0 : s.fit.values[0];
+    if (c.edit) {
+      const EffectEdit edit = c.edit(s.fit.values);
+      s.hold_runs = holdout.simulate([edit](Netlist& n, const Library&) { apply_effect(edit, n); });
+      tick(c.effect + " held out");
+    } else {
+      s.hold_runs = hold_runs;
+    }
+    const Residuals after = weighted_residuals(s.hold_runs, sigma, c.channel, offset);
+    r.holdout_gain_pct = 100.0 * (1.0 - after.rss() / std::max(hold_baseline.rss(), 1e-300));
+    const HoldoutFigures before_f = figures(hold_runs), after_f = figures(s.hold_runs, c.channel, offset);
+    r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, &r.passed);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) {
+    if (a.result.passed != b.result.passed) return a.result.passed;
+    return score(a) < score(b);
+  });
+  for (const Scored& s : scored) d.candidates.push_back(s.result);
+
+  d.holdout_before = figures(hold_runs);
+  for (std::size_t r = 0; r < base_runs.size(); ++r) d.traces.push_back(traces_of(base_runs[r], false, d.mismatches[r].time_windows));
+  for (const SimulatedRecording& run : hold_runs) d.traces.push_back(traces_of(run, true, {}));
+
+  const bool flagged = mismatch_after_calibration(base_runs, calibrated_baseline, sigma);
+  if (scored.empty() || !scored.front().result.passed) {
+    d.verdict.effect = flagged ? "unexplained" : "none";
+    d.verdict.explanation = verdict_without_effect(flagged, d.candidates);
+    d.holdout_after = d.holdout_before;
+  } else {
+    const Scored& w = scored.front();
+    d.verdict.effect = w.result.effect;
+    d.verdict.component = w.result.component;
+    d.verdict.channel = w.result.channel;
+    d.verdict.parameters = w.result.parameters;
+    for (std::size_t k = 1; k < scored.size(); ++k)
+      if (scored[k].result.passed && scored[k].result.delta_bic + scored[k].result.prior_penalty -
+                                             w.result.delta_bic - w.result.prior_penalty <
+                                         kGateSettings.indistinguishable_bic)
+        d.verdict.indistinguishable.push_back(scored[k].result.effect + "@" +
+                                              (scored[k].result.channel.empty() ? scored[k].result.component : scored[k].result.channel));
+    const double offset = w.candidate.edit ? 0.0 : w.fit.values[0];
+    d.holdout_after = figures(w.hold_runs.empty() ? hold_runs : w.hold_runs, w.result.channel, offset);
+    d.verdict.explanation = verdict_explanation(w.candidate, w.result, d.holdout_before, d.holdout_after);
+    for (std::size_t r = 0; r < base_runs.size(); ++r) set_after(d.traces[r], w.fit.runs[r], w.result.channel, offset);
+    for (std::size_t r = 0; r < w.hold_runs.size(); ++r)
+      set_after(d.traces[base_runs.size() + r], w.hold_runs[r], w.result.channel, offset);
+    if (w.candidate.edit) d.revised_edit = w.candidate.edit(w.fit.values);
+    d.revised_where = w.candidate.where;
+  }
+  d.evaluations = fitting.evaluations() + holdout.evaluations();
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return d;
+}
+
+}  // namespace lever::diagnose

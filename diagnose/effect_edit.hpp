@@ -1,0 +1,45 @@
+// What a candidate effect does to a netlist, written once and rendered two ways: applied to the
+// netlist in memory while it is fitted, and written as a variant of the input netlist
+// (DIR/model_revised.toml) once it is chosen.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/declarations.hpp"
+
+namespace lever::diagnose {
+
+struct AddedInstance {
+  std::string name, type;
+  std::vector<std::pair<std::string, double>> parameters;  // SI
+  std::string comment;                                     // one line above it in the variant
+};
+
+struct AddedNet {
+  std::string name;
+  std::vector<std::string> ends;  // an end already in a net joins this one to it
+};
+
+struct ParameterChange {
+  std::string instance, parameter;
+  double value = 0.0;  // SI
+  std::string comment;
+};
+
+struct EffectEdit {
+  std::vector<std::string> removed;  // instances, with their connection ends
+  std::vector<AddedInstance> added;
+  std::vector<AddedNet> nets;
+  std::vector<ParameterChange> changed;
+};
+
+// Applies the edit to a netlist as read (a NetlistEdit body).
+void apply_effect(const EffectEdit& edit, Netlist& netlist);
+
+// A variant of `base_written` (the path as the variant will name it): [model] base and remove,
+// the changed parameters, the added instances and nets, `header` as comment lines at the top.
+std::string effect_variant_text(const EffectEdit& edit, const std::string& base_written,
+                                const std::vector<std::string>& header);
+
+}  // namespace lever::diagnose

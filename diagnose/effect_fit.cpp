@@ -1,0 +1,294 @@
+#include "diagnose/effect_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "diagnose/box_least_squares.hpp"
+#include "diagnose/evidence.hpp"
+
+namespace lever::diagnose {
+namespace {
+
+NetlistEdit netlist_edit(const Candidate& c, const std::vector<double>& values) {
+  const EffectEdit edit = c.edit(values);
+  return [edit](Netlist& n, const Library&) { apply_effect(edit, n); };
+}
+
+// Normalised coordinates: x = (value - none)/step.
+struct Box {
+  std::vector<double> lo, hi;
+};
+
+Box box_of(const Candidate& c) {
+  Box b;
+  for (const FreeParameter& p : c.parameters) {
+    b.lo.push_back((p.lower - p.none) / p.step);
+    b.hi.push_back((p.upper - p.none) / p.step);
+  }
+  return b;
+}
+
+Residuals shifted(const Residuals& base, const std::vector<double>& r) {
+  Residuals out = base;
+  out.r = r;
+  return out;
+}
+
+std::vector<double> to_values(const Candidate& c, const std::vector<double>& start, const std::vector<int>& subset,
+                              const std::vector<double>& x) {
+  std::vector<double> v = start;
+  for (std::size_t a = 0; a < subset.size(); ++a) {
+    const FreeParameter& p = c.parameters[subset[a]];
+    v[subset[a]] = std::clamp(p.none + x[a] * p.step, p.lower, p.upper);
+  }
+  return v;
+}
+
+// The fit's uncertainty: Gauss-Newton covariance, the residual variance per effective sample.
+std::vector<double> uncertainty(const Candidate& c, const std::vector<int>& subset,
+                                const std::vector<std::vector<double>>& cols, const Residuals& at) {
+  std::vector<double> sigma(c.parameters.size(), 0.0);
+  const int k = static_cast<int>(subset.size());
+  const std::size_t n = at.r.size();
+  if (k == 0 || n <= static_cast<std::size_t>(k)) return sigma;
+  Eigen::MatrixXd J(n, k);
+  for (int j = 0; j < k; ++j) J.col(j) = Eigen::Map<const Eigen::VectorXd>(cols[j].data(), static_cast<Eigen::Index>(n));
+  double n_eff = 0.0;
+  for (double e : effective_samples_by_channel(at)) n_eff += e;
+  const double inflation = static_cast<double>(n) / std::max(n_eff, 1.0);
+  const double s2 = at.rss() / static_cast<double>(n - k) * inflation;
+  const Eigen::MatrixXd cov = (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse() * s2;
+  for (int j = 0; j < k; ++j) {
+    // a parameter the data do not move at all is unresolved, not exact
+    const bool resolved = J.col(j).squaredNorm() > 0;
+    sigma[subset[j]] = resolved ? std::sqrt(std::max(cov(j, j), 0.0)) * c.parameters[subset[j]].step : NAN;
+  }
+  return sigma;
+}
+
+// The residual `r` at the effect's step `x` after the best joint move of the effect's own
+// parameters (linearised by `own`, inside lo..hi) and of the calibration: how the candidate is
+// judged against the calibrated model, whatever the effect alone absorbed of a parameter error.
+std::vector<double> jointly_calibrated(const std::vector<double>& r, const std::vector<const std::vector<double>*>& own,
+                                       const std::vector<double>& lo, const std::vector<double>& hi,
+                                       const std::vector<double>& x, const Calibration& calibration) {
+  std::vector<const std::vector<double>*> cols = calibration.columns;
+  std::vector<double> l = calibration.lo, h = calibration.hi;
+  for (std::size_t a = 0; a < own.size(); ++a) cols.push_back(own[a]), l.push_back(lo[a] - x[a]), h.push_back(hi[a] - x[a]);
+  if (cols.empty()) return r;
+  return apply_step(r, cols, box_least_squares(r, cols, l, h).x);
+}
+
+}  // namespace
+
+Residuals evaluate(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& values,
+                   std::vector<SimulatedRecording>* runs) {
+  if (!candidate.edit) {
+    if (runs) *runs = setup.baseline_runs;
+    return weighted_residuals(setup.baseline_runs, setup.sigma, candidate.channel, values[0]);
+  }
+  std::vector<SimulatedRecording> simulated = setup.recordings.simulate(netlist_edit(candidate, values));
+  if (setup.tick) setup.tick(candidate.effect + " " + candidate.where);
+  Residuals r = weighted_residuals(simulated, setup.sigma);
+  if (runs) *runs = std::move(simulated);
+  return r;
+}
+
+std::vector<std::vector<double>> sensitivities(const FitSetup& setup, const Candidate& candidate,
+                                               const std::vector<double>& at) {
+  std::vector<std::vector<double>> columns(candidate.parameters.size());
+  for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
+    if (candidate.switching_thresholds && j > 0) continue;
+    const FreeParameter& p = candidate.parameters[j];
+    std::vector<double> v = at;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!(candidate.switching_thresholds && i > 0)) v[i] = candidate.parameters[i].none;
+    const double h = p.none + p.step <= p.upper ? p.step : -p.step;
+    v[j] = p.none + h;
+    const Residuals r = evaluate(setup, candidate, v);
+    columns[j].resize(r.r.size());
+    for (std::size_t k = 0; k < r.r.size(); ++k) columns[j][k] = (r.r[k] - setup.baseline.r[k]) * (p.step / h);
+  }
+  return columns;
+}
+
+std::vector<double> Calibration::calibrated(const std::vector<double>& r) const {
+  if (columns.empty()) return r;
+  return apply_step(r, columns, box_least_squares(r, columns, lo, hi).x);
+}
+
+namespace {
+
+struct Subset {
+  std::vector<int> parameters;
+  double cost = INFINITY;  // of its linear step with the calibration
+};
+
+// The subset with the lowest BIC of its linear step taken together with the calibration.
+Subset choose_subset(const FitSetup& setup, const Candidate& candidate, const std::vector<std::vector<double>>& columns,
+                     const Box& box, const Calibration& calibration, const Residuals& calibrated_baseline) {
+  std::vector<int> fittable;
+  for (std::size_t j = 0; j < candidate.parameters.size(); ++j)
+    if (!columns[j].empty()) fittable.push_back(static_cast<int>(j));
+  Subset best;
+  double best_bic = INFINITY;
+  const int m = static_cast<int>(fittable.size());
+  for (int mask = 1; mask < (1 << m); ++mask) {
+    std::vector<int> s;
+    for (int a = 0; a < m; ++a)
+      if (mask & (1 << a)) s.push_back(fittable[a]);
+    if (candidate.first_required && s.front() != 0) continue;
+    std::vector<const std::vector<double>*> cols = calibration.columns;
+    std::vector<double> lo = calibration.lo, hi = calibration.hi;
+    for (int j : s) cols.push_back(&columns[j]), lo.push_back(box.lo[j]), hi.push_back(box.hi[j]);
+    const BoxSolution joint = box_least_squares(setup.baseline.r, cols, lo, hi);
+    const double bic = delta_bic(calibrated_baseline, shifted(setup.baseline, apply_step(setup.baseline.r, cols, joint.x)),
+                                 static_cast<int>(s.size()));
+    if (bic < best_bic) best_bic = bic, best = {s, joint.cost};
+  }
+  return best;
+}
+
+// The refinement's state: the active parameters, their normalised values and sensitivities.
+struct Refinement {
+  std::vector<int> subset;
+  std::vector<double> x;
+  std::vector<std::vector<double>> cols;
+  std::vector<double> lo, hi;  // the box, absolute
+};
+
+// Gauss-Newton with step halving from `r.x` (already evaluated into `fit`), while the cost falls
+// and the linear model has not landed; `predicted` is what the last linear step promised.
+void refine(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& start, Refinement& r,
+            EffectFit& fit, double predicted, double drop, bool force_first, int max_iterations) {
+  double cost = fit.residuals.rss();
+  for (int it = 0; it < max_iterations; ++it) {
+    if (!(force_first && it == 0) && std::abs(cost - predicted) <= (it > 0 ? 0.02 : 0.005) * std::max(drop, 1e-300)) break;
+    // sensitivities at the present point, by forward differences
+    for (std::size_t a = 0; a < r.subset.size(); ++a) {
+      const FreeParameter& p = candidate.parameters[r.subset[a]];
+      std::vector<double> v = fit.values;
+      const double h = v[r.subset[a]] + p.step <= p.upper ? p.step : -p.step;
+      v[r.subset[a]] += h;
+      const Residuals moved = evaluate(setup, candidate, v);
+      for (std::size_t k = 0; k < moved.r.size(); ++k) r.cols[a][k] = (moved.r[k] - fit.residuals.r[k]) * (p.step / h);
+    }
+    std::vector<const std::vector<double>*> pointers;
+    std::vector<double> lo, hi;
+    for (std::size_t a = 0; a < r.subset.size(); ++a)
+      pointers.push_back(&r.cols[a]), lo.push_back(r.lo[a] - r.x[a]), hi.push_back(r.hi[a] - r.x[a]);
+    const BoxSolution ls = box_least_squares(fit.residuals.r, pointers, lo, hi);
+    bool improved = false;
+    for (double damping : {1.0, 0.5, 0.25}) {
+      std::vector<double> trial = r.x;
+      for (std::size_t a = 0; a < trial.size(); ++a) trial[a] += damping * ls.x[a];
+      std::vector<SimulatedRecording> runs;
+      const std::vector<double> values = to_values(candidate, start, r.subset, trial);
+      Residuals e = evaluate(setup, candidate, values, &runs);
+      if (e.rss() < cost) {
+        improved = cost - e.rss() > 1e-4 * e.rss();
+        predicted = ls.cost;
+        r.x = trial;
+        fit.values = values;
+        fit.residuals = std::move(e);
+        fit.runs = std::move(runs);
+        cost = fit.residuals.rss();
+        break;
+      }
+    }
+    if (!improved) break;
+  }
+}
+
+void finish(const Candidate& candidate, const Refinement& r, const Calibration& calibration, EffectFit& fit) {
+  std::vector<const std::vector<double>*> pointers;
+  for (const auto& c : r.cols) pointers.push_back(&c);
+  fit.sigma = uncertainty(candidate, r.subset, r.cols, fit.residuals);
+  fit.calibrated = shifted(fit.residuals, jointly_calibrated(fit.residuals.r, pointers, r.lo, r.hi, r.x, calibration));
+}
+
+}  // namespace
+
+EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const std::vector<std::vector<double>>& columns,
+                     std::vector<double> start, const Calibration& calibration, const Residuals& calibrated_baseline,
+                     double screen_fraction, int max_iterations) {
+  const Box box = box_of(candidate);
+  for (std::size_t j = 0; j < start.size(); ++j)
+    if (!(candidate.switching_thresholds && j > 0)) start[j] = candidate.parameters[j].none;
+  const Subset chosen = choose_subset(setup, candidate, columns, box, calibration, calibrated_baseline);
+
+  EffectFit fit;
+  fit.active.assign(candidate.parameters.size(), false);
+  for (int j : chosen.parameters) fit.active[j] = true;
+  fit.start = start;
+  // The effect alone from the model as written: what the revised netlist will hold.
+  Refinement r;
+  r.subset = chosen.parameters;
+  for (int j : r.subset) r.cols.push_back(columns[j]), r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
+  std::vector<const std::vector<double>*> pointers;
+  for (const auto& c : r.cols) pointers.push_back(&c);
+  const BoxSolution step = r.subset.empty() ? BoxSolution{{}, setup.baseline.rss()}
+                                            : box_least_squares(setup.baseline.r, pointers, r.lo, r.hi);
+  r.x = step.x;
+  fit.values = to_values(candidate, start, r.subset, r.x);
+  // Screened on the squared residual, not the BIC: the differenced columns carry the solver's
+  // scatter into channels the effect does not touch, which the per-channel BIC magnifies.
+  fit.screened_out = !(calibrated_baseline.rss() - chosen.cost > screen_fraction * calibrated_baseline.rss());
+  if (r.subset.empty() || fit.screened_out) {
+    // no evidence even to first order: the linear step is the answer, not worth a simulation
+    fit.sigma.assign(start.size(), 0.0);
+    fit.residuals = shifted(setup.baseline, apply_step(setup.baseline.r, pointers, r.x));
+    fit.calibrated = shifted(fit.residuals, jointly_calibrated(fit.residuals.r, pointers, r.lo, r.hi, r.x, calibration));
+    fit.runs = setup.baseline_runs;
+    return fit;
+  }
+  // Switching thresholds join the refinement once the load is on: the simulated switching
+  // instant moves smoothly with them (a state event), so differences then see them.
+  const bool thresholds = candidate.switching_thresholds && fit.active[0];
+  if (thresholds)
+    for (int j : {1, 2}) {
+      r.subset.push_back(j);
+      r.cols.emplace_back(setup.baseline.r.size(), 0.0);
+      r.x.push_back((start[j] - candidate.parameters[j].none) / candidate.parameters[j].step);
+      r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
+      fit.active[j] = true;
+    }
+  fit.values = to_values(candidate, start, r.subset, r.x);
+  fit.residuals = evaluate(setup, candidate, fit.values, &fit.runs);
+  refine(setup, candidate, start, r, fit, step.cost, setup.baseline.rss() - step.cost, thresholds, max_iterations);
+  finish(candidate, r, calibration, fit);
+  return fit;
+}
+
+EffectFit restart_fit(const FitSetup& setup, const Candidate& candidate, const EffectFit& fit,
+                      const Calibration& calibration, unsigned seed, int max_iterations) {
+  std::vector<int> subset;
+  for (std::size_t j = 0; j < fit.active.size(); ++j)
+    if (fit.active[j]) subset.push_back(static_cast<int>(j));
+  if (subset.size() < 2 || fit.screened_out) return fit;
+  const Box box = box_of(candidate);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> factor(0.5, 1.5);
+  Refinement r;
+  r.subset = subset;
+  EffectFit again = fit;
+  for (int j : subset) {
+    const FreeParameter& p = candidate.parameters[j];
+    // a start elsewhere along each parameter's excursion from `none`, inside the box
+    const double x = (fit.values[j] - p.none) / p.step * factor(random);
+    r.x.push_back(std::clamp(x, box.lo[j], box.hi[j]));
+    r.cols.emplace_back(fit.residuals.r.size(), 0.0);
+    r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
+  }
+  again.values = to_values(candidate, fit.start, r.subset, r.x);
+  again.residuals = evaluate(setup, candidate, again.values, &again.runs);
+  refine(setup, candidate, fit.start, r, again, -INFINITY, 1.0, true, max_iterations);
+  if (!(again.residuals.rss() < fit.residuals.rss())) return fit;
+  finish(candidate, r, calibration, again);
+  return again;
+}
+
+}  // namespace lever::diagnose

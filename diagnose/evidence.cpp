@@ -1,0 +1,63 @@
+#include "diagnose/evidence.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lever::diagnose {
+namespace {
+
+constexpr double kCorrelationGone = 0.02;
+
+}  // namespace
+
+double effective_samples(const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  if (n < 8) return static_cast<double>(n);
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(n);
+  double c0 = 0.0;
+  for (double v : x) c0 += (v - mean) * (v - mean);
+  if (!(c0 > 0)) return static_cast<double>(n);
+  auto rho = [&](std::size_t lag) {
+    double c = 0.0;
+    for (std::size_t k = lag; k < n; ++k) c += (x[k] - mean) * (x[k - lag] - mean);
+    return c / c0;
+  };
+  // Integrated autocorrelation time 1 + 2 sum_k rho_k, the sum by trapezoids over lags 1, 2, 4, ...
+  // until the correlation has died out (below 0.02): white noise plus a slow misfit has a small
+  // lag-1 correlation but a long tail, and the tail is what a fitted effect would be explaining.
+  double previous_lag = 1.0, previous = rho(1), sum = std::max(previous, 0.0);
+  for (std::size_t lag = 2; lag <= n / 4 && previous > kCorrelationGone; lag *= 2) {
+    const double r = rho(lag);
+    sum += 0.5 * (std::max(previous, 0.0) + std::max(r, 0.0)) * (static_cast<double>(lag) - previous_lag);
+    previous_lag = static_cast<double>(lag), previous = r;
+  }
+  const double tau = 1.0 + 2.0 * sum;
+  return std::clamp(static_cast<double>(n) / tau, 1.0, static_cast<double>(n));
+}
+
+std::vector<double> effective_samples_by_channel(const Residuals& residuals) {
+  std::vector<double> n(residuals.channels.size(), 0.0);
+  std::size_t k = 0;
+  while (k < residuals.r.size()) {
+    std::size_t end = k;
+    while (end < residuals.r.size() && residuals.channel[end] == residuals.channel[k] &&
+           residuals.recording[end] == residuals.recording[k])
+      ++end;
+    n[residuals.channel[k]] += effective_samples(std::vector<double>(residuals.r.begin() + k, residuals.r.begin() + end));
+    k = end;
+  }
+  return n;
+}
+
+double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters) {
+  std::vector<double> n = effective_samples_by_channel(before);
+  if (n.empty()) return 0.0;
+  std::nth_element(n.begin(), n.begin() + n.size() / 2, n.end());
+  const double samples = std::max(1.0, n[n.size() / 2] * static_cast<double>(n.size()));
+  const double tiny = 1e-300;
+  return samples * std::log((after.rss() + tiny) / (before.rss() + tiny)) + extra_parameters * std::log(samples);
+}
+
+}  // namespace lever::diagnose

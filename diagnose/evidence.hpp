@@ -1,0 +1,26 @@
+// The penalised likelihood of `lever diagnose`'s first gate: BIC over the weighted residuals,
+// channel by channel with its own variance, on an effective sample size that discounts
+// autocorrelation (a slow residual of 10,000 samples carries far fewer independent ones).
+#pragma once
+#include <vector>
+
+#include "diagnose/recording_set.hpp"
+
+namespace lever::diagnose {
+
+// n / tau, tau = 1 + 2 sum rho_k the integrated autocorrelation time of the series about its
+// mean (trapezoids over lags 1, 2, 4, ... while rho > 0.02); in [1, n].
+double effective_samples(const std::vector<double>& series);
+
+// Effective samples per channel of `residuals`: summed over its recordings' stretches.
+std::vector<double> effective_samples_by_channel(const Residuals& residuals);
+
+// BIC(after) - BIC(before) for `extra_parameters` more free parameters, on the pooled weighted
+// residual: N ln(RSS_after/RSS_before) + extra_parameters ln N. N is the channels times the
+// median of their effective samples in `before` (the reference every candidate is compared
+// with, so they are ranked on one scale): the median, because a channel the model already fits
+// to its white noise would otherwise count its every sample as evidence for or against an
+// effect that barely touches it.
+double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters);
+
+}  // namespace lever::diagnose

@@ -1,0 +1,85 @@
+#include "diagnose/gates.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lever::diagnose {
+namespace {
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+}  // namespace
+
+InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
+                                const EffectSize& size, double delta_bic, int recordings) {
+  bool any = false;
+  for (bool a : fit.active) any = any || a;
+  if (!any) return {false, "the data ask for none of its parameters"};
+  if (delta_bic > kGateSettings.delta_bic)
+    return {false, format("delta BIC %.1f against the calibrated model, above %.0f: not enough evidence", delta_bic,
+                          kGateSettings.delta_bic)};
+  const std::vector<double> before = baseline.rss_by_recording(recordings), after = fit.residuals.rss_by_recording(recordings);
+  for (int r = 0; r < recordings; ++r)
+    if (!(after[r] < before[r]))
+      return {false, format("it fits recording %.0f of the fitting set worse than the model as written", r + 1.0)};
+  for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
+    const FreeParameter& p = candidate.parameters[j];
+    if (!fit.active[j]) continue;
+    const double tol = 1e-6 * p.step;
+    const bool at_lower = std::abs(fit.values[j] - p.lower) < tol && p.lower != p.none;
+    const bool at_upper = std::abs(fit.values[j] - p.upper) < tol && p.upper != p.none;
+    if (at_lower || at_upper)
+      return {false, p.name + " is pinned at the edge of its physical range: the effect cannot explain the mismatch"};
+  }
+  const std::string small = candidate.immaterial(fit.values, size);
+  if (!small.empty()) return {false, "immaterial: " + small};
+  return {true, format("delta BIC %.1f against the calibrated model", delta_bic)};
+}
+
+std::string judge_held_out(double gain_pct, std::optional<double> energy_before, std::optional<double> energy_after,
+                           bool* passed) {
+  *passed = false;
+  if (gain_pct < kGateSettings.holdout_gain_pct)
+    return format("held out: the residual falls by %.1f %%, under %.0f %%", gain_pct, kGateSettings.holdout_gain_pct);
+  if (energy_before && energy_after &&
+      std::abs(*energy_after) > std::abs(*energy_before) + kGateSettings.energy_slack_pct)
+    return format("held out: the battery-energy error grows from %.2f %% to %.2f %%", *energy_before, *energy_after);
+  *passed = true;
+  return format("passed all gates; held-out residual %.1f %% lower", gain_pct);
+}
+
+std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates) {
+  if (!mismatch_flagged)
+    return "The model explains the recordings within their noise: no stretch is flagged and no candidate effect passes the gates.";
+  std::string best;
+  if (!candidates.empty())
+    best = " The closest candidate, " + candidates.front().effect + " (" + candidates.front().component +
+           "), failed: " + candidates.front().reason + ".";
+  return "The recordings disagree with the model where the mismatch section says, but no candidate effect of the library "
+         "explains it well enough to pass the gates." + best;
+}
+
+std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
+                                const HoldoutFigures& after) {
+  std::string text = "The model left out " + result.effect + " " + candidate.where + ":";
+  for (const FittedParameter& p : result.parameters) {
+    char line[160];
+    std::snprintf(line, sizeof line, " %s = %.4g +- %.2g%s%s,", p.name.c_str(), p.value, p.sigma, p.unit.empty() ? "" : " ",
+                  p.unit.c_str());
+    text += line;
+  }
+  text.back() = '.';
+  if (before.energy_error_pct && after.energy_error_pct)
+    text += format(" On the held-out recordings the battery-energy error goes from %.2f %% to %.2f %%", *before.energy_error_pct,
+                   *after.energy_error_pct);
+  else
+    text += " On the held-out recordings";
+  text += format(" and their weighted residual falls by %.1f %%.", result.holdout_gain_pct);
+  return text;
+}
+
+}  // namespace lever::diagnose

@@ -1,0 +1,42 @@
+// The gates of `lever diagnose` that keep it from inventing an effect (docs/diagnose.md, "The
+// gates"), and the plain words of its verdict.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnose/candidates.hpp"
+#include "diagnose/diagnosis.hpp"
+#include "diagnose/effect_fit.hpp"
+
+namespace lever::diagnose {
+
+struct GateSettings {
+  double delta_bic = -10.0;          // at most this (very strong evidence on the effective-sample BIC)
+  double holdout_gain_pct = 10.0;    // at least this reduction of the held-out weighted squared residual
+  double energy_slack_pct = 0.25;    // the held-out |energy error| may not grow by more than this
+  double indistinguishable_bic = 6.0;  // passed candidates within this of the best are reported with it
+  int max_iterations = 4;            // Gauss-Newton iterations after the linear step
+  double screen_fraction = 0.005;    // a linear step lowering the calibrated residual by less is not simulated
+};
+inline constexpr GateSettings kGateSettings{};
+
+struct InSampleVerdict {
+  bool passed = false;
+  std::string reason;
+};
+
+// BIC against the calibrated model (`delta_bic`), every fitting recording improved, parameters
+// inside their physical range, material.
+InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
+                                const EffectSize& size, double delta_bic, int recordings);
+
+// The held-out gate; sets *passed and returns the reason.
+std::string judge_held_out(double gain_pct, std::optional<double> energy_before, std::optional<double> energy_after,
+                           bool* passed);
+
+std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates);
+std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
+                                const HoldoutFigures& after);
+
+}  // namespace lever::diagnose

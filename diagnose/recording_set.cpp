@@ -1,0 +1,81 @@
+#include "diagnose/recording_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <thread>
+
+namespace lever::diagnose {
+
+double Residuals::rss() const {
+  double s = 0.0;
+  for (double x : r) s += x * x;
+  return s;
+}
+
+std::vector<double> Residuals::rss_by_channel() const {
+  std::vector<double> s(channels.size(), 0.0);
+  for (std::size_t k = 0; k < r.size(); ++k) s[channel[k]] += r[k] * r[k];
+  return s;
+}
+
+std::vector<double> Residuals::rss_by_recording(int recordings) const {
+  std::vector<double> s(recordings, 0.0);
+  for (std::size_t k = 0; k < r.size(); ++k) s[recording[k]] += r[k] * r[k];
+  return s;
+}
+
+RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string>& paths)
+    : model_path_(std::move(model_path)), threads_(std::max(1u, std::thread::hardware_concurrency())) {
+  for (const std::string& p : paths) recordings_.push_back(read_recording(p));
+}
+
+std::vector<SimulatedRecording> RecordingSet::simulate(const NetlistEdit& edit) const {
+  // The recordings are independent simulations: one thread each (the hardware's cores permitting).
+  std::vector<std::future<SimulatedRecording>> pending;
+  for (const Recording& r : recordings_)
+    pending.push_back(std::async(threads_ > 1 ? std::launch::async : std::launch::deferred,
+                                 [this, &r, &edit] { return simulate_recording(model_path_, r, default_context(), edit); }));
+  std::vector<SimulatedRecording> runs;
+  for (auto& p : pending) runs.push_back(p.get());
+  ++evaluations_;
+  return runs;
+}
+
+Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const ChannelSigma& sigma,
+                             const std::string& offset_channel, double offset) {
+  Residuals out;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const SimulatedRecording& run = runs[r];
+    for (std::size_t s = 0; s < run.measured.size(); ++s) {
+      const std::string& name = run.measured[s];
+      const auto w = sigma.find(name);
+      if (w == sigma.end()) continue;
+      auto at = std::find(out.channels.begin(), out.channels.end(), name);
+      if (at == out.channels.end()) at = out.channels.insert(out.channels.end(), name);
+      const int c = static_cast<int>(at - out.channels.begin());
+      const double shift = name == offset_channel ? offset : 0.0;
+      const std::vector<double>& measured = run.recording.find(name)->values;
+      for (std::size_t k = 0; k < measured.size(); ++k) {
+        if (std::isnan(measured[k])) continue;
+        out.r.push_back((measured[k] - shift - run.simulated[s][k]) / w->second);
+        out.channel.push_back(c);
+        out.recording.push_back(static_cast<int>(r));
+      }
+    }
+  }
+  return out;
+}
+
+double simulated_battery_energy(const std::vector<SimulatedRecording>& runs) {
+  double e = 0.0;
+  for (const SimulatedRecording& run : runs) {
+    const auto p = run.context.find("battery.P");
+    if (p == run.context.end()) continue;
+    const std::vector<double>& t = run.recording.time;
+    for (std::size_t k = 1; k < t.size(); ++k) e += 0.5 * (p->second[k] + p->second[k - 1]) * (t[k] - t[k - 1]);
+  }
+  return e;
+}
+
+}  // namespace lever::diagnose

@@ -1,0 +1,54 @@
+// The recordings one diagnosis fits on (or holds out), read once, and the weighted residual
+// vector that every fit and gate of `lever diagnose` compares: measured - simulated over each
+// channel's sigma, for every present sample of every measured channel of every recording.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "diagnose/recording.hpp"
+#include "diagnose/simulated_recording.hpp"
+
+namespace lever::diagnose {
+
+struct Residuals {
+  std::vector<double> r;         // weighted; one element per present sample, in (recording, channel, time) order
+  std::vector<int> channel;      // index into `channels`
+  std::vector<int> recording;
+  std::vector<std::string> channels;  // names, in first-seen order
+
+  double rss() const;
+  std::vector<double> rss_by_channel() const;
+  std::vector<double> rss_by_recording(int recordings) const;
+};
+
+class RecordingSet {
+ public:
+  RecordingSet(std::string model_path, const std::vector<std::string>& paths);
+
+  const std::string& model_path() const { return model_path_; }
+  const std::vector<Recording>& recordings() const { return recordings_; }
+  bool empty() const { return recordings_.empty(); }
+  // Every recording simulated with `edit` applied (one evaluation); counts evaluations.
+  std::vector<SimulatedRecording> simulate(const NetlistEdit& edit = {}) const;
+  int evaluations() const { return evaluations_; }
+
+ private:
+  std::string model_path_;
+  std::vector<Recording> recordings_;
+  mutable int evaluations_ = 0;
+  unsigned threads_ = 1;
+};
+
+// Per measured channel, the sigma its residual is divided by.
+using ChannelSigma = std::map<std::string, double>;
+
+// `offset` is subtracted from the measurement of `offset_channel` (a sensor_offset candidate).
+Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const ChannelSigma& sigma,
+                             const std::string& offset_channel = "", double offset = 0.0);
+
+// The battery energy each run's model draws, integral of battery.P over the recording (0 without one).
+double simulated_battery_energy(const std::vector<SimulatedRecording>& runs);
+
+}  // namespace lever::diagnose

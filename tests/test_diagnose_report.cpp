@@ -1,0 +1,179 @@
+// lever diagnose's report.html from a Diagnosis built by hand: self-contained, one shaded band per
+// flagged window and signal, every candidate and held-out figure shown, the region map's cells the
+// mean residual as % of range, NaN samples gaps (never "NaN" text), and long recordings drawn
+// downsampled so the page stays small.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include "apps/lever/diagnose_report.hpp"
+
+namespace lever {
+namespace {
+
+using diagnose::Diagnosis;
+using diagnose::RecordingTraces;
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+// The <tr ...> element that starts with `start`, up to its </tr>.
+std::string row_of(const std::string& html, const std::string& start) {
+  const std::size_t at = html.find(start);
+  if (at == std::string::npos) return "";
+  return html.substr(at, html.find("</tr>", at) - at);
+}
+
+// body.v ramps to 20 m/s, battery.T from 20 C to 30 C (range 10 K); the model as written is off by
+// 0.5 m/s and 1 K everywhere. Battery power alternates sign so the region map has two rows.
+RecordingTraces trace(const std::string& file, bool held_out, std::size_t samples, double dt) {
+  RecordingTraces t;
+  t.file = file;
+  t.held_out = held_out;
+  t.signals = {"body.v", "battery.T"};
+  t.measured.resize(2);
+  t.before.resize(2);
+  const double duration = (samples - 1) * dt;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double time = k * dt, f = time / duration;
+    t.time.push_back(time);
+    t.measured[0].push_back(20 * f);
+    t.before[0].push_back(20 * f - 0.5);
+    t.measured[1].push_back(293.15 + 10 * f);
+    t.before[1].push_back(293.15 + 10 * f - 1);
+    t.speed.push_back(20 * f);
+    t.power.push_back(k % 2 ? 20e3 : -10e3);
+  }
+  if (held_out) t.after = t.measured;
+  return t;
+}
+
+Diagnosis small_diagnosis() {
+  Diagnosis d;
+  d.traces.push_back(trace("fit.csv", false, 201, 0.5));
+  d.traces.back().windows = {{20, 30}, {60, 70}};
+  for (std::size_t k = 50; k < 56; ++k) d.traces.back().measured[0][k] = std::numeric_limits<double>::quiet_NaN();
+  d.traces.push_back(trace("hold.csv", true, 201, 0.5));
+  diagnose::Mismatch m;
+  m.recording = "fit.csv";
+  m.flagged = {"battery.T"};
+  m.regions = {{"0-20 km/h", "battery.T", 1.0, 0.1, 120}, {"discharging", "battery.T", 1.0, 0.1, 100}};
+  d.mismatches.push_back(m);
+  diagnose::CandidateResult drag;
+  drag.effect = "drag_torque", drag.component = "mgb", drag.parameters = {{"c0", "N*m", 1.25, 0.05}};
+  drag.delta_bic = -42.0, drag.holdout_gain_pct = 37.5, drag.energy_share_pct = 4.2, drag.passed = true;
+  drag.reason = "passed every gate";
+  d.candidates.push_back(drag);
+  diagnose::CandidateResult load;
+  load.effect = "constant_load", load.component = "battery", load.parameters = {{"P", "W", 310, 40}};
+  load.delta_bic = -3.0, load.holdout_gain_pct = 1.5, load.energy_share_pct = 0.8, load.passed = false;
+  load.reason = "held-out gain below 5 %";
+  d.candidates.push_back(load);
+  d.verdict = {"drag_torque", "mgb", "", {{"c0", "N*m", 1.25, 0.05}}, {"constant_load@battery"},
+               "A drag torque on mgb explains the mismatch."};
+  d.holdout_before.nrmse = {{"body.v", 0.0123}, {"battery.T", 0.0456}};
+  d.holdout_after.nrmse = {{"body.v", 0.0111}, {"battery.T", 0.0222}};
+  d.holdout_before.energy_error_pct = 3.21;
+  d.holdout_after.energy_error_pct = 0.87;
+  return d;
+}
+
+TEST(DiagnoseReport, IsSelfContained) {
+  std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "models/volt.toml");
+  // The SVG namespace is a name, not a fetch; nothing else may point outside the page.
+  const std::string ns = "xmlns=\"http://www.w3.org/2000/svg\"";
+  for (std::size_t at = html.find(ns); at != std::string::npos; at = html.find(ns)) html.erase(at, ns.size());
+  for (const char* outside : {"http", "src=", "href", "<script", "<link", "url(", "@import"})
+    EXPECT_EQ(html.find(outside), std::string::npos) << outside;
+}
+
+TEST(DiagnoseReport, ShowsVerdictCandidatesAndHeldOutFigures) {
+  const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "models/volt.toml");
+  for (const char* heading : {"<h2>Verdict</h2>", "<h2>Residual over time</h2>",
+                              "<h2>Residual over the operating region</h2>",
+                              "<h2>Held-out recordings, before and after</h2>", "<h2>Candidates</h2>"})
+    EXPECT_NE(html.find(heading), std::string::npos) << heading;
+  EXPECT_NE(html.find("A drag torque on mgb explains the mismatch."), std::string::npos);
+  EXPECT_NE(html.find("c0 = 1.25 \u00b1 0.05 N*m"), std::string::npos);
+  EXPECT_NE(html.find("constant_load@battery"), std::string::npos);
+  for (const char* figure : {"0.0123", "0.0456", "0.0111", "0.0222", "3.21 %", "0.87 %"})
+    EXPECT_NE(html.find(figure), std::string::npos) << figure;
+  const std::string drag = row_of(html, "<tr class=\"candidate\" data-effect=\"drag_torque\"");
+  const std::string load = row_of(html, "<tr class=\"candidate\" data-effect=\"constant_load\"");
+  EXPECT_NE(drag.find(">drag_torque<"), std::string::npos);
+  EXPECT_NE(drag.find(">passed<"), std::string::npos);
+  EXPECT_NE(drag.find("-42.0"), std::string::npos);
+  EXPECT_NE(load.find(">constant_load<"), std::string::npos);
+  EXPECT_NE(load.find(">failed<"), std::string::npos);
+  EXPECT_NE(load.find("P = 310 \u00b1 40 W"), std::string::npos);
+  EXPECT_EQ(count(html, "<tr class=\"candidate\""), 2u);
+  EXPECT_NE(html.find("0-20 km/h"), std::string::npos) << "region bins table";
+  EXPECT_NE(html.find("discharging"), std::string::npos);
+}
+
+TEST(DiagnoseReport, OneBandPerFlaggedWindowInEachResidualPlot) {
+  const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
+  // Two windows on the fitting recording's two signals; the held-out recording has none.
+  EXPECT_EQ(count(html, "class=\"band\""), 4u);
+  EXPECT_EQ(count(html, "data-x0=\"20\" data-x1=\"30\""), 2u);
+  EXPECT_EQ(count(html, "data-x0=\"60\" data-x1=\"70\""), 2u);
+}
+
+TEST(DiagnoseReport, RegionMapCellsAreMeanResidualOverRange) {
+  const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
+  // One map, for the one flagged signal: residual 1 K over a 10 K range is 10 % in every cell.
+  EXPECT_EQ(count(html, "battery.T: mean residual over the operating region"), 1u);
+  EXPECT_EQ(count(html, "body.v: mean residual over the operating region"), 0u);
+  std::size_t cells = 0;
+  const std::string cell = "class=\"heat-cell\"";
+  for (std::size_t at = html.find(cell); at != std::string::npos; at = html.find(cell, at + 1), ++cells) {
+    const std::size_t value = html.find("data-value=\"", at) + 12;
+    EXPECT_NEAR(std::strtod(html.c_str() + value, nullptr), 10.0, 1e-9);
+  }
+  EXPECT_GE(cells, 2u);
+}
+
+TEST(DiagnoseReport, NaNSamplesAreGapsNotText) {
+  const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
+  EXPECT_EQ(html.find("NaN"), std::string::npos);
+  EXPECT_EQ(html.find("nan"), std::string::npos);
+  // The gap splits body.v's residual line in two; battery.T's stays one line.
+  EXPECT_EQ(count(html, "data-series=\"body.v residual\""), 2u);
+  EXPECT_EQ(count(html, "data-series=\"battery.T residual\""), 1u);
+}
+
+TEST(DiagnoseReport, LongRecordingsAreDownsampled) {
+  // Three recordings of five signals, 20000 samples each (2000 s at 10 Hz).
+  Diagnosis d = small_diagnosis();
+  d.traces.clear();
+  for (int r = 0; r < 3; ++r) {
+    RecordingTraces t = trace("long" + std::to_string(r) + ".csv", r == 2, 20000, 0.1);
+    t.signals = {"body.v", "battery.T", "battery.v", "battery.i", "battery.SOC"};
+    t.measured.resize(5, t.measured[0]);
+    t.before.resize(5, t.before[0]);
+    if (t.held_out) t.after.resize(5, t.after[0]);
+    if (!t.held_out) t.windows = {{100, 160}};
+    d.traces.push_back(std::move(t));
+  }
+  const std::string html = lever::cli::diagnosis_report_html(d, "m.toml");
+  EXPECT_LT(html.size(), 2'000'000u);
+  std::size_t longest = 0;  // points of the longest polyline
+  for (std::size_t at = html.find("points=\""); at != std::string::npos; at = html.find("points=\"", at + 1)) {
+    const std::size_t end = html.find('"', at + 8);
+    longest = std::max(longest, count(html.substr(at + 8, end - at - 8), " ") + 1);
+  }
+  EXPECT_LE(longest, 2000u);
+  EXPECT_GT(longest, 100u) << "still a line, not a few points";
+  std::cout << "report of 3 x 5 x 20000 samples: " << html.size() << " bytes\n";
+}
+
+}  // namespace
+}  // namespace lever
