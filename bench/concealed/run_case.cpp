@@ -1,0 +1,90 @@
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <sstream>
+
+#include "bench/concealed/harness.hpp"
+#include "bench/concealed/truth_netlist.hpp"
+#include "core/atomic_file.hpp"
+#include "diagnose/diagnosis.hpp"
+
+namespace lever::concealed {
+namespace {
+
+void write_result(const std::string& path, const CaseResult& r) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.precision(17);
+    const auto optional = [&](const std::optional<double>& x) -> std::ostream& {
+      if (x) out << *x;
+      return out;
+    };
+    out << "error\t" << r.error << "\neffect\t" << r.effect << "\ncomponent\t" << r.component << "\nchannel\t"
+        << r.channel << "\n";
+    for (const auto& [name, value] : r.parameters) out << "parameter\t" << name << "\t" << value << "\n";
+    out << "energy_before\t";
+    optional(r.energy_before) << "\nenergy_after\t";
+    optional(r.energy_after) << "\nseconds\t" << r.seconds << "\n";
+  });
+}
+
+}  // namespace
+
+CaseResult run_case(const std::string& dir) {
+  const CaseFiles c = read_case(dir);
+  diagnose::DiagnoseRequest request;
+  request.model = base_model_path();
+  request.recordings = c.fit_paths();
+  request.holdouts = c.holdout_paths();
+  request.seed = c.seed;
+  CaseResult r;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
+    r.effect = d.verdict.effect;
+    r.component = d.verdict.component;
+    r.channel = d.verdict.channel;
+    for (const auto& p : d.verdict.parameters) r.parameters[p.name] = p.value;
+    r.energy_before = d.holdout_before.energy_error_pct;
+    r.energy_after = d.holdout_after.energy_error_pct;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+    for (char& ch : r.error)
+      if (ch == '\n' || ch == '\t') ch = ' ';
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_result(c.dir + "/result.tsv", r);
+  return r;
+}
+
+CaseResult read_result(const std::string& dir) {
+  CaseResult r;
+  std::ifstream in(dir + "/result.tsv");
+  if (!in) {
+    r.error = "no result.tsv";
+    return r;
+  }
+  for (std::string line; std::getline(in, line);) {
+    const auto tab = line.find('\t');
+    if (tab == std::string::npos) continue;
+    const std::string key = line.substr(0, tab), value = line.substr(tab + 1);
+    const auto number = [&]() -> std::optional<double> {
+      if (value.empty()) return std::nullopt;
+      return std::stod(value);
+    };
+    if (key == "error") r.error = value;
+    else if (key == "effect") r.effect = value;
+    else if (key == "component") r.component = value;
+    else if (key == "channel") r.channel = value;
+    else if (key == "energy_before") r.energy_before = number();
+    else if (key == "energy_after") r.energy_after = number();
+    else if (key == "seconds") r.seconds = std::stod(value);
+    else if (key == "parameter") {
+      const auto second = value.find('\t');
+      if (second != std::string::npos) r.parameters[value.substr(0, second)] = std::stod(value.substr(second + 1));
+    }
+  }
+  return r;
+}
+
+}  // namespace lever::concealed
