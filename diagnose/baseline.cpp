@@ -32,6 +32,7 @@ Baseline run_baseline(const SimulatedRecording& run) {
   Baseline out;
   out.recording = run.path;
   out.driven = run.driven;
+  out.started = run.started;
   for (std::size_t s = 0; s < run.measured.size(); ++s)
     out.signals.push_back({run.measured[s], error_figures(run.recording.find(run.measured[s])->values, run.simulated[s])});
   energy_error(run.recording, run.measured, run.simulated, out);

@@ -18,6 +18,7 @@ struct SignalBaseline {
 struct Baseline {
   std::string recording;                 // the file as given
   std::vector<std::string> driven;       // columns that drove model inputs
+  std::vector<std::string> started;      // "instance.parameter = value" the recording set (its start)
   std::vector<SignalBaseline> signals;   // every measured column, in file order
   // (measured - model) / |model| of the integral of battery.v*battery.i, in %; only when both
   // battery.v and battery.i are measured.

@@ -68,6 +68,27 @@ const InstanceDecl* driver_of(const Model& model, const std::string& input) {
   return nullptr;
 }
 
+// An effect that is one parameter of an existing instance off from its value: the physical range,
+// the step and the prior's width as fractions of that value; material beyond the tolerance.
+Candidate scaled_parameter(const Model& model, const std::string& effect, const std::string& instance,
+                           const std::string& parameter, const std::string& unit, const std::string& where,
+                           double lower, double upper, double step, double prior) {
+  Candidate c;
+  c.effect = effect;
+  c.component = instance;
+  c.where = where;
+  const double value = instance_parameter(model, instance, parameter);
+  c.parameters = {{parameter, unit, value, lower * value, upper * value, step * value, true}};
+  set_priors(c, {prior * value});
+  c.edit = [effect, instance, parameter](const std::vector<double>& v) {
+    EffectEdit e;
+    e.changed.push_back({instance, parameter, v[0], "lever diagnose: " + effect});
+    return e;
+  };
+  c.immaterial = relative_change({value});
+  return c;
+}
+
 void add_motor_drag(const Model& model, const std::string& motor, std::vector<Candidate>& out) {
   Candidate c;
   c.effect = "drag_torque";
@@ -84,7 +105,9 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
     e.nets.push_back({name + "_shaft", {motor + ".flange", name + ".flange"}});
     return e;
   };
-  set_priors(c, {3.0, 0.01, 2e-5});  // a few N*m of spin loss at most speeds
+  // Drive-unit spin losses run to a few hundred W at speed: ~1 N*m of Coulomb drag, or a viscous
+  // or windage term reaching about that at 400-600 rad/s.
+  set_priors(c, {1.0, 0.002, 3e-6});
   c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
   (void)model;
   out.push_back(std::move(c));
@@ -93,20 +116,7 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
 // The motor's loss map scaled (its level is modelled, not measured): a calibration parameter,
 // and an effect of its own when the losses are off by more than the tolerance.
 void add_motor_losses(const Model& model, const std::string& motor, std::vector<Candidate>& out) {
-  Candidate c;
-  c.effect = "loss_map_error";
-  c.component = motor;
-  c.where = motor + "'s loss map";
-  const double scale = instance_parameter(model, motor, "loss_scale");
-  c.parameters = {{"loss_scale", "", scale, 0.3 * scale, 3.0 * scale, 0.1 * scale, true}};
-  set_priors(c, {0.15 * scale});
-  c.edit = [motor](const std::vector<double>& v) {
-    EffectEdit e;
-    e.changed.push_back({motor, "loss_scale", v[0], "lever diagnose: loss_map_error"});
-    return e;
-  };
-  c.immaterial = relative_change({scale});
-  out.push_back(std::move(c));
+  out.push_back(scaled_parameter(model, "loss_map_error", motor, "loss_scale", "", motor + "'s loss map", 0.3, 3.0, 0.1, 0.15));
 }
 
 void add_battery_effects(const Model& model, const InstanceDecl& battery, const ComponentType& type,
@@ -180,42 +190,13 @@ void add_battery_effects(const Model& model, const InstanceDecl& battery, const 
     };
     out.push_back(std::move(c));
   }
-  if (type.find_parameter("Q_cell")) {
-    Candidate c;
-    c.effect = "capacity_error";
-    c.component = b;
-    c.where = b + "'s usable capacity";
-    const double q = instance_parameter(model, b, "Q_cell");
-    c.parameters = {{"Q_cell", "A*s", q, 0.5 * q, 1.5 * q, 0.1 * q, true}};
-    set_priors(c, {0.15 * q});
-    c.edit = [b](const std::vector<double>& v) {
-      EffectEdit e;
-      e.changed.push_back({b, "Q_cell", v[0], "lever diagnose: capacity_error"});
-      return e;
-    };
-    c.immaterial = relative_change({q});
-    out.push_back(std::move(c));
-  }
+  if (type.find_parameter("Q_cell"))
+    out.push_back(scaled_parameter(model, "capacity_error", b, "Q_cell", "A*s", b + "'s usable capacity", 0.5, 1.5, 0.1, 0.15));
 }
 
 void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<Candidate>& out) {
   const std::string v = body.name;
-  {
-    Candidate c;
-    c.effect = "mass_error";
-    c.component = v;
-    c.where = v + "'s mass";
-    const double m = instance_parameter(model, v, "m");
-    c.parameters = {{"m", "kg", m, 0.6 * m, 1.6 * m, 0.08 * m, true}};
-    set_priors(c, {0.15 * m});
-    c.edit = [v](const std::vector<double>& x) {
-      EffectEdit e;
-      e.changed.push_back({v, "m", x[0], "lever diagnose: mass_error"});
-      return e;
-    };
-    c.immaterial = relative_change({m});
-    out.push_back(std::move(c));
-  }
+  out.push_back(scaled_parameter(model, "mass_error", v, "m", "kg", v + "'s mass", 0.6, 1.6, 0.08, 0.15));
   {
     Candidate c;
     c.effect = "road_load_error";
@@ -226,7 +207,7 @@ void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<
     c.parameters = {{"F0", "N", f0, 0.3 * f0, 2.5 * f0, 0.1 * f0, true},
                     {"F1", "N*s/m", f1, 0.0, 4.0 * f1 + 10.0, 0.15 * f1 + 0.5, true},
                     {"F2", "N*s^2/m^2", f2, 0.3 * f2, 2.5 * f2, 0.1 * f2, true}};
-    set_priors(c, {0.2 * f0, 0.2 * f1 + 0.5, 0.2 * f2});  // coast-down coefficients rarely miss by more
+    set_priors(c, {0.25 * f0, 0.25 * f1 + 0.5, 0.25 * f2});  // coast-down coefficients rarely miss by more
     c.edit = [v](const std::vector<double>& x) {
       EffectEdit e;
       e.changed.push_back({v, "F0", x[0], "lever diagnose: road_load_error"});
@@ -272,21 +253,8 @@ void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<
 }
 
 void add_regen_limit(const Model& model, const InstanceDecl& limit, std::vector<Candidate>& out) {
-  Candidate c;
-  c.effect = "regen_limit";
-  c.component = limit.name;
-  c.where = limit.name + "'s regeneration cap";
-  const double tau = instance_parameter(model, limit.name, "tau_abs");
-  c.parameters = {{"tau_abs", "N*m", tau, 0.05 * tau, 1.5 * tau, 0.1 * tau, true}};
-  set_priors(c, {0.4 * tau});
-  const std::string r = limit.name;
-  c.edit = [r](const std::vector<double>& x) {
-    EffectEdit e;
-    e.changed.push_back({r, "tau_abs", x[0], "lever diagnose: regen_limit"});
-    return e;
-  };
-  c.immaterial = relative_change({tau});
-  out.push_back(std::move(c));
+  out.push_back(scaled_parameter(model, "regen_limit", limit.name, "tau_abs", "N*m", limit.name + "'s regeneration cap",
+                                 0.05, 1.5, 0.1, 0.4));
 }
 
 void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "diagnose/candidates.hpp"
 #include "diagnose/channel_weights.hpp"
 #include "diagnose/diagnosis_figures.hpp"
@@ -24,7 +25,7 @@ constexpr double kThresholdResolution = 0.25;  // [K] the grid switching_thresho
 std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) {
   std::vector<FittedParameter> out;
   for (std::size_t j = 0; j < c.parameters.size(); ++j)
-    out.push_back({c.parameters[j].name, c.parameters[j].unit, fit.values[j], fit.sigma[j]});
+    out.push_back({c.parameters[j].name, c.parameters[j].unit, fit.values[j], fit.sigma[j], bool(fit.active[j])});
   return out;
 }
 
@@ -45,6 +46,11 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
   const std::vector<SimulatedRecording> hold_runs = holdout.simulate();
   for (const SimulatedRecording& run : base_runs) {
     d.baselines.push_back(run_baseline(run));
+    for (const StartOverride& s : fitting.inferred_starts()[d.baselines.size() - 1]) {
+      char text[128];
+      std::snprintf(text, sizeof text, "%s.%s = %.4g (from the voltage)", s.instance.c_str(), s.parameter.c_str(), s.value);
+      d.baselines.back().started.push_back(text);
+    }
     d.mismatches.push_back(locate_mismatch(run));
     std::vector<SignalMismatch> flagged;
     for (const SignalMismatch& s : d.mismatches.back().signals)
@@ -164,7 +170,13 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     const double offset = c.edit ? 0.0 : s.fit.values[0];
     if (c.edit) {
       const EffectEdit edit = c.edit(s.fit.values);
-      s.hold_runs = holdout.simulate([edit](Netlist& n, const Library&) { apply_effect(edit, n); });
+      try {
+        s.hold_runs = holdout.simulate([edit](Netlist& n, const Library&) { apply_effect(edit, n); });
+      } catch (const SolverError& e) {
+        const std::string what = e.what();
+        r.reason = "held out: the solver cannot run the model with it (" + what.substr(0, what.find('\n')) + ")";
+        continue;
+      }
       tick(c.effect + " held out");
     } else {
       s.hold_runs = hold_runs;

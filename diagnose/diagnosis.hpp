@@ -27,7 +27,8 @@ struct FittedParameter {
   std::string name;      // as the component names it ("P", "c0", "r_Ea_extra", "offset", ...)
   std::string unit;      // SI unit text, "" when dimensionless
   double value = 0.0;
-  double sigma = 0.0;    // 1-sigma uncertainty (Gauss-Newton covariance inflated for autocorrelation)
+  double sigma = 0.0;    // 1-sigma uncertainty (Gauss-Newton covariance inflated for autocorrelation); NaN: unresolved
+  bool fitted = true;    // false: the data did not ask for it, it stays at the model's value (no effect)
 };
 
 struct CandidateResult {

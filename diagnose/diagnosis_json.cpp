@@ -89,7 +89,11 @@ std::string parameters_json(const std::vector<FittedParameter>& parameters) {
   for (std::size_t k = 0; k < parameters.size(); ++k) out += (k ? ", " : "") + json_string(parameters[k].name) + ": " + json_number(parameters[k].sigma);
   out += "}, \"units\": {";
   for (std::size_t k = 0; k < parameters.size(); ++k) out += (k ? ", " : "") + json_string(parameters[k].name) + ": " + json_string(parameters[k].unit);
-  return out + "}";
+  out += "}, \"fixed\": [";
+  bool first = true;
+  for (const FittedParameter& p : parameters)
+    if (!p.fitted) out += (first ? "" : ", ") + json_string(p.name), first = false;
+  return out + "]";
 }
 
 std::string candidate_json(const CandidateResult& c) {

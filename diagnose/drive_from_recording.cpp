@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "diagnose/generated_value.hpp"
 
 namespace lever::diagnose {
 namespace {
@@ -36,14 +37,6 @@ void write_table(const std::string& path, const std::vector<double>& time, const
   if (!out) throw InputError("cannot write the drive table '" + path + "'");
 }
 
-WrittenValue text(const std::string& value, const std::string& where) {
-  WrittenValue w;
-  w.value = value;
-  w.where = SourceLoc{where, 0, 0};
-  w.base_dir = ".";
-  return w;
-}
-
 }  // namespace
 
 RecordingDrive::~RecordingDrive() {
@@ -65,9 +58,9 @@ void RecordingDrive::apply(Netlist& netlist, const Library& library) {
       files_.push_back(path);
       write_table(path, recording_.time, column->values);
       const std::string where = recording_.file + " column " + name;
-      instance.parameters["file"] = text(std::filesystem::absolute(path).string(), where);
-      instance.parameters["time_column"] = text("time", where);
-      instance.parameters["speed_column"] = text("value", where);
+      instance.parameters["file"] = generated_value(std::filesystem::absolute(path).string(), where);
+      instance.parameters["time_column"] = generated_value("time", where);
+      instance.parameters["speed_column"] = generated_value("value", where);
       driven_.insert(name);
     }
   }

@@ -4,16 +4,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "diagnose/generated_value.hpp"
+
 namespace lever::diagnose {
 namespace {
-
-WrittenValue number(double value) {
-  WrittenValue w;
-  w.value = value;
-  w.where = SourceLoc{"lever diagnose", 0, 0};
-  w.base_dir = ".";
-  return w;
-}
 
 std::string figure(double value) {
   char text[40];
@@ -49,13 +43,13 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist) {
   const SourceLoc where{"lever diagnose", 0, 0};
   for (const ParameterChange& p : edit.changed)
     for (InstanceDecl& instance : netlist.components)
-      if (instance.name == p.instance) instance.parameters[p.parameter] = number(p.value);
+      if (instance.name == p.instance) instance.parameters[p.parameter] = generated_value(p.value, "lever diagnose");
   for (const AddedInstance& a : edit.added) {
     InstanceDecl instance;
     instance.name = a.name;
     instance.type = a.type;
     instance.type_where = instance.where = where;
-    for (const auto& [name, value] : a.parameters) instance.parameters[name] = number(value);
+    for (const auto& [name, value] : a.parameters) instance.parameters[name] = generated_value(value, "lever diagnose");
     netlist.components.push_back(std::move(instance));
   }
   for (const AddedNet& n : edit.nets) {

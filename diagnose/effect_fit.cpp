@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
+
+#include "core/error.hpp"
 
 #include <Eigen/Dense>
 
@@ -84,33 +87,58 @@ std::vector<double> jointly_calibrated(const std::vector<double>& r, const std::
 
 }  // namespace
 
-Residuals evaluate(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& values,
-                   std::vector<SimulatedRecording>* runs) {
+std::optional<Residuals> evaluate(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& values,
+                                  std::vector<SimulatedRecording>* runs) {
   if (!candidate.edit) {
     if (runs) *runs = setup.baseline_runs;
     return weighted_residuals(setup.baseline_runs, setup.sigma, candidate.channel, values[0]);
   }
-  std::vector<SimulatedRecording> simulated = setup.recordings.simulate(netlist_edit(candidate, values));
+  std::vector<SimulatedRecording> simulated;
+  try {
+    simulated = setup.recordings.simulate(netlist_edit(candidate, values));
+  } catch (const SolverError&) {
+    // an effect this large takes the model where it cannot run (a pack that cannot carry the
+    // current): that point is no fit, and the search steps back from it
+    if (setup.tick) setup.tick(candidate.effect + " " + candidate.where + " (solver failed)");
+    return std::nullopt;
+  }
   if (setup.tick) setup.tick(candidate.effect + " " + candidate.where);
   Residuals r = weighted_residuals(simulated, setup.sigma);
   if (runs) *runs = std::move(simulated);
   return r;
 }
 
+namespace {
+
+// d(residual)/d(step) of parameter j at `values` (whose residual is `at`): forward, or backward at
+// the upper bound or when the forward point fails; empty when neither runs.
+std::vector<double> difference_column(const FitSetup& setup, const Candidate& candidate, std::vector<double> values,
+                                      std::size_t j, const Residuals& at) {
+  const FreeParameter& p = candidate.parameters[j];
+  const double base = values[j];
+  for (double h : {p.step, -p.step}) {
+    if (base + h > p.upper || base + h < p.lower) continue;
+    values[j] = base + h;
+    const std::optional<Residuals> r = evaluate(setup, candidate, values);
+    if (!r) continue;
+    std::vector<double> column(r->r.size());
+    for (std::size_t k = 0; k < column.size(); ++k) column[k] = (r->r[k] - at.r[k]) * (p.step / h);
+    return column;
+  }
+  return {};
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> sensitivities(const FitSetup& setup, const Candidate& candidate,
                                                const std::vector<double>& at) {
   std::vector<std::vector<double>> columns(candidate.parameters.size());
   for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
     if (candidate.switching_thresholds && j > 0) continue;
-    const FreeParameter& p = candidate.parameters[j];
     std::vector<double> v = at;
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!(candidate.switching_thresholds && i > 0)) v[i] = candidate.parameters[i].none;
-    const double h = p.none + p.step <= p.upper ? p.step : -p.step;
-    v[j] = p.none + h;
-    const Residuals r = evaluate(setup, candidate, v);
-    columns[j].resize(r.r.size());
-    for (std::size_t k = 0; k < r.r.size(); ++k) columns[j][k] = (r.r[k] - setup.baseline.r[k]) * (p.step / h);
+    columns[j] = difference_column(setup, candidate, v, j, setup.baseline);
   }
   return columns;
 }
@@ -168,14 +196,13 @@ void refine(const FitSetup& setup, const Candidate& candidate, const std::vector
   for (int it = 0; it < max_iterations; ++it) {
     if (!(force_first && it == 0) && std::abs(cost - predicted) <= (it > 0 ? 0.02 : 0.005) * std::max(drop, 1e-300)) break;
     // sensitivities at the present point, by forward differences
-    for (std::size_t a = 0; a < r.subset.size(); ++a) {
-      const FreeParameter& p = candidate.parameters[r.subset[a]];
-      std::vector<double> v = fit.values;
-      const double h = v[r.subset[a]] + p.step <= p.upper ? p.step : -p.step;
-      v[r.subset[a]] += h;
-      const Residuals moved = evaluate(setup, candidate, v);
-      for (std::size_t k = 0; k < moved.r.size(); ++k) r.cols[a][k] = (moved.r[k] - fit.residuals.r[k]) * (p.step / h);
+    bool columns = true;
+    for (std::size_t a = 0; a < r.subset.size() && columns; ++a) {
+      std::vector<double> column = difference_column(setup, candidate, fit.values, r.subset[a], fit.residuals);
+      columns = !column.empty();
+      if (columns) r.cols[a] = std::move(column);
     }
+    if (!columns) break;
     std::vector<const std::vector<double>*> pointers;
     std::vector<double> lo, hi;
     for (std::size_t a = 0; a < r.subset.size(); ++a)
@@ -187,13 +214,13 @@ void refine(const FitSetup& setup, const Candidate& candidate, const std::vector
       for (std::size_t a = 0; a < trial.size(); ++a) trial[a] += damping * ls.x[a];
       std::vector<SimulatedRecording> runs;
       const std::vector<double> values = to_values(candidate, start, r.subset, trial);
-      Residuals e = evaluate(setup, candidate, values, &runs);
-      if (e.rss() < cost) {
-        improved = cost - e.rss() > 1e-4 * e.rss();
+      std::optional<Residuals> e = evaluate(setup, candidate, values, &runs);
+      if (e && e->rss() < cost) {
+        improved = cost - e->rss() > 1e-4 * e->rss();
         predicted = ls.cost;
         r.x = trial;
         fit.values = values;
-        fit.residuals = std::move(e);
+        fit.residuals = std::move(*e);
         fit.runs = std::move(runs);
         cost = fit.residuals.rss();
         break;
@@ -256,8 +283,24 @@ EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const st
       r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
       fit.active[j] = true;
     }
-  fit.values = to_values(candidate, start, r.subset, r.x);
-  fit.residuals = evaluate(setup, candidate, fit.values, &fit.runs);
+  // the linear step, pulled back towards the model as written while the solver cannot run it
+  std::optional<Residuals> first;
+  for (int pull = 0; pull < 4 && !first; ++pull) {
+    if (pull > 0)
+      for (std::size_t a = 0; a < r.x.size(); ++a)
+        if (!(thresholds && a + 2 >= r.x.size())) r.x[a] *= 0.5;
+    fit.values = to_values(candidate, start, r.subset, r.x);
+    first = evaluate(setup, candidate, fit.values, &fit.runs);
+  }
+  if (!first) {
+    fit.solver_failed = true;
+    fit.sigma.assign(start.size(), 0.0);
+    fit.residuals = setup.baseline;
+    fit.calibrated = calibrated_baseline;
+    fit.runs = setup.baseline_runs;
+    return fit;
+  }
+  fit.residuals = std::move(*first);
   refine(setup, candidate, start, r, fit, step.cost, setup.baseline.rss() - step.cost, thresholds, max_iterations);
   finish(candidate, r, calibration, fit);
   return fit;
@@ -284,7 +327,9 @@ EffectFit restart_fit(const FitSetup& setup, const Candidate& candidate, const E
     r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
   }
   again.values = to_values(candidate, fit.start, r.subset, r.x);
-  again.residuals = evaluate(setup, candidate, again.values, &again.runs);
+  std::optional<Residuals> first = evaluate(setup, candidate, again.values, &again.runs);
+  if (!first) return fit;
+  again.residuals = std::move(*first);
   refine(setup, candidate, fit.start, r, again, -INFINITY, 1.0, true, max_iterations);
   if (!(again.residuals.rss() < fit.residuals.rss())) return fit;
   finish(candidate, r, calibration, again);

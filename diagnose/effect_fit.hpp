@@ -4,6 +4,7 @@
 // with Levenberg damping until the cost settles.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,8 @@ struct EffectFit {
   std::vector<SimulatedRecording> runs;  // at `values` (the baseline runs for a sensor offset)
   Residuals calibrated;                  // `residuals` after the calibration (Calibration::calibrated)
   std::vector<double> start;             // the none values and thresholds it started from
-  bool screened_out = false;             // the linear step promised too little to simulate it
+  bool screened_out = false;
+  bool solver_failed = false;            // the solver could not run the model with it, even pulled back             // the linear step promised too little to simulate it
 };
 
 // Sensitivities at the model as written (every parameter at its none value, thresholds at
@@ -47,9 +49,10 @@ struct EffectFit {
 std::vector<std::vector<double>> sensitivities(const FitSetup& setup, const Candidate& candidate,
                                                const std::vector<double>& at);
 
-// The residuals with the candidate at `values` (one evaluation, none for an offset); `runs` receives them.
-Residuals evaluate(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& values,
-                   std::vector<SimulatedRecording>* runs = nullptr);
+// The residuals with the candidate at `values` (one evaluation, none for an offset); `runs`
+// receives them. Empty when the solver cannot run the model with it.
+std::optional<Residuals> evaluate(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& values,
+                                  std::vector<SimulatedRecording>* runs = nullptr);
 
 // The subset of the free parameters with the lowest BIC, judged jointly with `calibration`
 // against `calibrated_baseline` (thresholds held at `start`); the linear step from the model as

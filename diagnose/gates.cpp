@@ -16,6 +16,7 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 
 InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
                                 const EffectSize& size, double delta_bic, int recordings) {
+  if (fit.solver_failed) return {false, "the solver cannot run the model with it"};
   bool any = false;
   for (bool a : fit.active) any = any || a;
   if (!any) return {false, "the data ask for none of its parameters"};
@@ -65,8 +66,15 @@ std::string verdict_without_effect(bool mismatch_flagged, const std::vector<Cand
 
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
                                 const HoldoutFigures& after) {
-  std::string text = "The model left out " + result.effect + " " + candidate.where + ":";
+  std::string text;
+  if (!candidate.edit)
+    text = "The recording's channel " + result.channel + " carries an offset (sensor_offset), the model is right:";
+  else if (!candidate.edit(std::vector<double>(candidate.parameters.size(), 0.0)).changed.empty())
+    text = "The model has " + candidate.where + " wrong (" + result.effect + "):";
+  else
+    text = "The model left out " + result.effect + " " + candidate.where + ":";
   for (const FittedParameter& p : result.parameters) {
+    if (!p.fitted) continue;
     char line[160];
     std::snprintf(line, sizeof line, " %s = %.4g +- %.2g%s%s,", p.name.c_str(), p.value, p.sigma, p.unit.empty() ? "" : " ",
                   p.unit.c_str());

@@ -1,5 +1,7 @@
 #include "diagnose/recording_set.hpp"
 
+#include "diagnose/generated_value.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <future>
@@ -27,15 +29,26 @@ std::vector<double> Residuals::rss_by_recording(int recordings) const {
 
 RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string>& paths)
     : model_path_(std::move(model_path)), threads_(std::max(1u, std::thread::hardware_concurrency())) {
-  for (const std::string& p : paths) recordings_.push_back(read_recording(p));
+  for (const std::string& p : paths) {
+    recordings_.push_back(read_recording(p));
+    starts_.push_back(soc_start_from_voltage(model_path_, recordings_.back()));
+  }
 }
 
 std::vector<SimulatedRecording> RecordingSet::simulate(const NetlistEdit& edit) const {
   // The recordings are independent simulations: one thread each (the hardware's cores permitting).
   std::vector<std::future<SimulatedRecording>> pending;
-  for (const Recording& r : recordings_)
-    pending.push_back(std::async(threads_ > 1 ? std::launch::async : std::launch::deferred,
-                                 [this, &r, &edit] { return simulate_recording(model_path_, r, default_context(), edit); }));
+  for (std::size_t k = 0; k < recordings_.size(); ++k)
+    pending.push_back(std::async(threads_ > 1 ? std::launch::async : std::launch::deferred, [this, k, &edit] {
+      const std::vector<StartOverride>& starts = starts_[k];
+      const NetlistEdit started = [&](Netlist& n, const Library& l) {
+        for (const StartOverride& s : starts)
+          for (InstanceDecl& i : n.components)
+            if (i.name == s.instance) i.parameters[s.parameter] = generated_value(s.value, recordings_[k].file + ": inferred start");
+        if (edit) edit(n, l);
+      };
+      return simulate_recording(model_path_, recordings_[k], default_context(), started);
+    }));
   std::vector<SimulatedRecording> runs;
   for (auto& p : pending) runs.push_back(p.get());
   ++evaluations_;

@@ -9,6 +9,7 @@
 #include "core/model.hpp"
 #include "diagnose/recording.hpp"
 #include "diagnose/simulated_recording.hpp"
+#include "diagnose/start_from_voltage.hpp"
 
 namespace lever::diagnose {
 
@@ -25,6 +26,7 @@ struct Residuals {
 
 class RecordingSet {
  public:
+  // Reads the recordings and infers what they say of their own start (an unmeasured SOC).
   RecordingSet(std::string model_path, const std::vector<std::string>& paths);
 
   const std::string& model_path() const { return model_path_; }
@@ -33,10 +35,13 @@ class RecordingSet {
   // Every recording simulated with `edit` applied (one evaluation); counts evaluations.
   std::vector<SimulatedRecording> simulate(const NetlistEdit& edit = {}) const;
   int evaluations() const { return evaluations_; }
+  // Starts inferred from each recording itself (soc_start_from_voltage), applied to every simulation.
+  const std::vector<std::vector<StartOverride>>& inferred_starts() const { return starts_; }
 
  private:
   std::string model_path_;
   std::vector<Recording> recordings_;
+  std::vector<std::vector<StartOverride>> starts_;
   mutable int evaluations_ = 0;
   unsigned threads_ = 1;
 };

@@ -1,5 +1,7 @@
 #include "diagnose/start_from_recording.hpp"
 
+#include "diagnose/generated_value.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -11,14 +13,6 @@ namespace {
 // fitted load by 30 W on the UDDS), and the line follows a state's slow drift where a mean would
 // lag it. A column with no sample in them sets nothing; one sample is taken as it is.
 constexpr double kStartWindow = 10.0;  // [s]
-
-WrittenValue number(double value, const std::string& where) {
-  WrittenValue w;
-  w.value = value;
-  w.where = SourceLoc{where, 0, 0};
-  w.base_dir = ".";
-  return w;
-}
 
 }  // namespace
 
@@ -45,7 +39,7 @@ std::vector<std::string> start_from_recording(const Recording& recording, Netlis
       const double first = (sy - slope * st) / n;
       for (const std::string& p : parameters) {
         if (!type->find_parameter(p)) continue;
-        instance.parameters[p] = number(first, recording.file + " column " + column.name);
+        instance.parameters[p] = generated_value(first, recording.file + " column " + column.name);
         char line[96];
         std::snprintf(line, sizeof line, "%s.%s = %.6g", instance.name.c_str(), p.c_str(), first);
         set.push_back(line);

@@ -40,6 +40,11 @@ void print_baseline(const diagnose::Baseline& b) {
     std::cout << ")";
   }
   std::cout << "\n";
+  if (!b.started.empty()) {
+    std::cout << "  started from the recording:";
+    for (const std::string& s : b.started) std::cout << (&s == &b.started.front() ? " " : ", ") << s;
+    std::cout << "\n";
+  }
   char line[160];
   std::snprintf(line, sizeof line, "  %-32s %14s %12s\n", "signal", "rmse", "nrmse");
   std::cout << line;

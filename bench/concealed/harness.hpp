@@ -17,6 +17,7 @@ struct CaseResult {
   std::map<std::string, double> parameters;  // fitted, SI
   std::optional<double> energy_before, energy_after;  // held-out battery-energy error, %
   double seconds = 0;
+  double cpu_seconds = 0;  // CPU time of the diagnosis over all its threads: its time on one core
 };
 
 // Runs the diagnosis of the case in dir (models/volt_ev.toml on its recordings) and writes

@@ -26,8 +26,13 @@ std::string share(int n, int total) {
 
 bool is_threshold(const std::string& name) { return name == "T_on" || name == "T_off"; }
 
+// A held-out energy error under this before the effect is inserted leaves nothing to halve: the
+// effect moved the voltage or the SOC, not the energy (resistance, capacity, a voltage offset).
+constexpr double kEnergyErrorWorthHalving = 1.0;  // [%]
+
 struct Score {
   bool effect = false, component = false, parameters = false, energy = false;
+  bool energy_matters = false;  // the held-out energy error before was >= kEnergyErrorWorthHalving
   std::string parameter_text;
 };
 
@@ -64,6 +69,7 @@ Score score(const Truth& truth, const CaseResult& r) {
   s.parameter_text = text.empty() ? "-" : text;
   s.energy = r.energy_before && r.energy_after && std::abs(*r.energy_after) <= 0.5 * std::abs(*r.energy_before) &&
              std::abs(*r.energy_after) < 2;
+  s.energy_matters = r.energy_before && std::abs(*r.energy_before) >= kEnergyErrorWorthHalving;
   return s;
 }
 
@@ -87,10 +93,11 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
   std::ostringstream out;
   out << "# Proof of `lever diagnose`: concealed effects\n\n"
       << "| case | seed | effect | truth component | verdict | parameter errors | held-out energy error "
-         "before/after % | s |\n|---|---|---|---|---|---|---|---|\n";
+         "before/after % | wall s | CPU s |\n|---|---|---|---|---|---|---|---|---|\n";
   int effect_cases = 0, right_effect = 0, right_component = 0, right_parameters = 0, energy_cut = 0, errors = 0;
+  int energy_cases = 0, energy_cut_there = 0, energy_under_2 = 0;
   int null_cases = 0, null_named = 0, null_unexplained = 0;
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;
   std::map<std::string, std::pair<int, int>> per_effect;  // right top-1, cases
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Truth& t = cases[k].truth;
@@ -100,9 +107,9 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
     out << "| " << std::filesystem::path(cases[k].dir).filename().string() << " | " << cases[k].seed << " | "
         << truth_effect << " | " << (t.component.empty() ? "-" : t.component) << " | " << verdict(r) << " | "
         << s.parameter_text << " | " << fmt(r.energy_before) << " / " << fmt(r.energy_after) << " | "
-        << fmt("%.1f", r.seconds) << " |\n";
+        << fmt("%.1f", r.seconds) << " | " << fmt("%.1f", r.cpu_seconds) << " |\n";
     if (!r.error.empty()) ++errors;
-    else seconds.push_back(r.seconds);
+    else seconds.push_back(r.seconds), cpu.push_back(r.cpu_seconds);
     if (t.effect == "none") {
       ++null_cases;
       if (r.error.empty() && r.effect == "unexplained") ++null_unexplained;
@@ -114,6 +121,9 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
     right_component += s.component;
     right_parameters += s.parameters;
     energy_cut += s.energy;
+    energy_under_2 += r.energy_after && std::abs(*r.energy_after) < 2;
+    energy_cases += s.energy_matters;
+    energy_cut_there += s.energy_matters && s.energy;
     per_effect[t.effect].first += s.effect;
     per_effect[t.effect].second += 1;
   }
@@ -124,12 +134,16 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
       << "  - parameters within 15 % (T_on, T_off within 1 K; drag_torque c0 and c1): "
       << share(right_parameters, effect_cases) << "\n"
       << "  - held-out battery-energy error cut by >= 50 % and under 2 %: " << share(energy_cut, effect_cases) << "\n"
+      << "    - of the cases whose held-out error was >= 1 % before: " << share(energy_cut_there, energy_cases) << "\n"
+      << "    - held-out battery-energy error under 2 % after: " << share(energy_under_2, effect_cases) << "\n"
       << "- null cases: " << null_cases << "\n"
       << "  - an effect named: " << share(null_named, null_cases) << "\n"
       << "  - unexplained: " << share(null_unexplained, null_cases) << "\n"
       << "- diagnosis errors (threw): " << errors << "\n"
       << "- wall time per case: median " << fmt("%.1f", median(seconds)) << " s, max "
       << fmt("%.1f", seconds.empty() ? 0.0 : *std::max_element(seconds.begin(), seconds.end())) << " s\n"
+      << "- CPU time per case (its time on one core): median " << fmt("%.1f", median(cpu)) << " s, max "
+      << fmt("%.1f", cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end())) << " s\n"
       << "\n| effect | right effect |\n|---|---|\n";
   for (const auto& [effect, n] : per_effect) out << "| " << effect << " | " << share(n.first, n.second) << " |\n";
   return out.str();

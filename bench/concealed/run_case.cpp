@@ -1,4 +1,5 @@
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <exception>
 #include <fstream>
@@ -24,7 +25,7 @@ void write_result(const std::string& path, const CaseResult& r) {
     for (const auto& [name, value] : r.parameters) out << "parameter\t" << name << "\t" << value << "\n";
     out << "energy_before\t";
     optional(r.energy_before) << "\nenergy_after\t";
-    optional(r.energy_after) << "\nseconds\t" << r.seconds << "\n";
+    optional(r.energy_after) << "\nseconds\t" << r.seconds << "\ncpu_seconds\t" << r.cpu_seconds << "\n";
   });
 }
 
@@ -39,6 +40,7 @@ CaseResult run_case(const std::string& dir) {
   request.seed = c.seed;
   CaseResult r;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   try {
     const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
     r.effect = d.verdict.effect;
@@ -53,6 +55,7 @@ CaseResult run_case(const std::string& dir) {
       if (ch == '\n' || ch == '\t') ch = ' ';
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   write_result(c.dir + "/result.tsv", r);
   return r;
 }
@@ -79,6 +82,7 @@ CaseResult read_result(const std::string& dir) {
     else if (key == "energy_before") r.energy_before = number();
     else if (key == "energy_after") r.energy_after = number();
     else if (key == "seconds") r.seconds = std::stod(value);
+    else if (key == "cpu_seconds") r.cpu_seconds = std::stod(value);
     else if (key == "parameter") {
       const auto second = value.find('\t');
       if (second != std::string::npos) r.parameters[value.substr(0, second)] = std::stod(value.substr(second + 1));
