@@ -21,6 +21,18 @@ std::string text_parameter(const InstanceDecl& instance, const Library& library,
   return fallback;
 }
 
+// The first of the netlist's directory and its bases' (a variant chain) that has cycles/NAME.csv;
+// the netlist's own when none has (the error then names that place).
+std::string standard_cycle_dir(const Netlist& netlist, const std::string& cycle) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> dirs{netlist.base_dir};
+  for (const VariantEdit& v : netlist.variant_of)
+    dirs.push_back((fs::path(v.file).parent_path() / v.base).parent_path().string());
+  for (const std::string& d : dirs)
+    if (fs::exists(fs::path(d) / "cycles" / (cycle + ".csv"))) return d;
+  return netlist.base_dir;
+}
+
 }  // namespace
 
 bool is_standard_cycle(const std::string& name) { return name == "udds" || name == "hwfet" || name == "us06"; }
@@ -40,10 +52,11 @@ void use_drive_cycle(Netlist& netlist, const Library& library, const std::string
   InstanceDecl& instance = *cycles.front();
 
   // A standard name is relative to the netlist (models/cycles/udds.csv for models/volt_ev.toml),
-  // a file name relative to where lever runs, as for --set.
+  // or to a base it is a variant of (a revised model written elsewhere by lever diagnose); a
+  // file name relative to where lever runs, as for --set.
   WrittenValue file;
   file.where = SourceLoc{"--cycle " + cycle, 0, 0};
-  file.base_dir = is_standard_cycle(cycle) ? netlist.base_dir : ".";
+  file.base_dir = is_standard_cycle(cycle) ? standard_cycle_dir(netlist, cycle) : ".";
   file.value = is_standard_cycle(cycle) ? "cycles/" + cycle + ".csv" : cycle;
   std::filesystem::path path(std::get<std::string>(file.value));
   if (path.is_relative()) path = std::filesystem::path(file.base_dir) / path;

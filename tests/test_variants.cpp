@@ -152,6 +152,18 @@ TEST(Variants, PathsStayRelativeToTheFileThatWritesThem) {
   EXPECT_NEAR(integral(dir.file("doubled.toml")), 2 * from_base, 1e-6);
 }
 
+// A variant written away from its base (lever diagnose's model_revised.toml) still runs
+// `--cycle udds` from the base's cycles/, and to the same end time as the base.
+TEST(Variants, StandardCycleIsFoundBesideTheBaseWhenNotBesideTheVariant) {
+  const ScratchDirectory dir;
+  const std::string variant = dir.file("revised.toml");
+  write(variant, "[model]\nbase = \"" + source_path("models/volt_ev.toml") + "\"\n[components.body]\nm = 1800.0\n");
+  const auto run = run_lever({"simulate", variant, "--cycle", "hwfet", "--signals", "body.v", "-o", dir.file("out.csv")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const test::SignalTable out = test::read_signal_csv(dir.file("out.csv"));
+  EXPECT_NEAR(out.time().back(), 765.0, 1e-9);  // the HWFET's last second
+}
+
 TEST(Variants, SectionsTheCoreDoesNotReadAreInheritedByKey) {
   // [plots]: the base's first, the variant's replace by key, those over a removed instance dropped.
   const ScratchDirectory dir;
