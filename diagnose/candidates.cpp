@@ -105,9 +105,9 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
     e.nets.push_back({name + "_shaft", {motor + ".flange", name + ".flange"}});
     return e;
   };
-  // Drive-unit spin losses run to a few hundred W at speed: ~1 N*m of Coulomb drag, or a viscous
-  // or windage term reaching about that at 400-600 rad/s.
-  set_priors(c, {1.0, 0.002, 3e-6});
+  // An unmodelled drag on a motor shaft: up to a few N*m, a few hundred W to a kW at speed, as
+  // Coulomb drag or a viscous or windage term reaching that at 400-600 rad/s.
+  set_priors(c, {2.0, 0.005, 1e-5});
   c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
   (void)model;
   out.push_back(std::move(c));

@@ -15,6 +15,7 @@ struct CaseResult {
   std::string error;  // non-empty: the diagnosis threw this
   std::string effect, component, channel;
   std::map<std::string, double> parameters;  // fitted, SI
+  std::vector<std::string> indistinguishable;  // "effect@component" the verdict reports as fitting alike
   std::optional<double> energy_before, energy_after;  // held-out battery-energy error, %
   double seconds = 0;
   double cpu_seconds = 0;  // CPU time of the diagnosis over all its threads: its time on one core

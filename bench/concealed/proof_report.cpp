@@ -32,6 +32,7 @@ constexpr double kEnergyErrorWorthHalving = 1.0;  // [%]
 
 struct Score {
   bool effect = false, component = false, parameters = false, energy = false;
+  bool effect_in_set = false;  // the truth is the verdict or among those it reports as fitting alike
   bool energy_matters = false;  // the held-out energy error before was >= kEnergyErrorWorthHalving
   std::string parameter_text;
 };
@@ -40,6 +41,9 @@ Score score(const Truth& truth, const CaseResult& r) {
   Score s;
   s.effect = r.error.empty() && r.effect == truth.effect;
   s.component = r.error.empty() && r.component == truth.component;
+  s.effect_in_set = s.effect;
+  for (const std::string& alike : r.indistinguishable)
+    s.effect_in_set = s.effect_in_set || alike.substr(0, alike.find('@')) == truth.effect;
   s.parameters = s.effect && !truth.parameters.empty();
   std::string text;
   for (const auto& [name, value] : truth.parameters) {
@@ -77,6 +81,7 @@ std::string verdict(const CaseResult& r) {
   if (!r.error.empty()) return "error: " + r.error.substr(0, 60);
   std::string v = r.effect + " @ " + (r.component.empty() ? "-" : r.component);
   if (!r.channel.empty()) v += " (" + r.channel + ")";
+  for (const std::string& alike : r.indistinguishable) v += (&alike == &r.indistinguishable.front() ? "; alike: " : ", ") + alike;
   return v;
 }
 
@@ -95,7 +100,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
       << "| case | seed | effect | truth component | verdict | parameter errors | held-out energy error "
          "before/after % | wall s | CPU s |\n|---|---|---|---|---|---|---|---|---|\n";
   int effect_cases = 0, right_effect = 0, right_component = 0, right_parameters = 0, energy_cut = 0, errors = 0;
-  int energy_cases = 0, energy_cut_there = 0, energy_under_2 = 0;
+  int energy_cases = 0, energy_cut_there = 0, energy_under_2 = 0, in_set = 0;
   int null_cases = 0, null_named = 0, null_unexplained = 0;
   std::vector<double> seconds, cpu;
   std::map<std::string, std::pair<int, int>> per_effect;  // right top-1, cases
@@ -118,6 +123,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
     }
     ++effect_cases;
     right_effect += s.effect;
+    in_set += s.effect_in_set;
     right_component += s.component;
     right_parameters += s.parameters;
     energy_cut += s.energy;
@@ -130,6 +136,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
   out << "\n## Summary\n\n"
       << "- effect cases: " << effect_cases << "\n"
       << "  - right effect (top-1): " << share(right_effect, effect_cases) << "\n"
+      << "  - right effect in the verdict's set of effects the data fit alike: " << share(in_set, effect_cases) << "\n"
       << "  - right component: " << share(right_component, effect_cases) << "\n"
       << "  - parameters within 15 % (T_on, T_off within 1 K; drag_torque c0 and c1): "
       << share(right_parameters, effect_cases) << "\n"

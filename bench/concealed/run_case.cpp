@@ -23,6 +23,7 @@ void write_result(const std::string& path, const CaseResult& r) {
     out << "error\t" << r.error << "\neffect\t" << r.effect << "\ncomponent\t" << r.component << "\nchannel\t"
         << r.channel << "\n";
     for (const auto& [name, value] : r.parameters) out << "parameter\t" << name << "\t" << value << "\n";
+    for (const std::string& alike : r.indistinguishable) out << "indistinguishable\t" << alike << "\n";
     out << "energy_before\t";
     optional(r.energy_before) << "\nenergy_after\t";
     optional(r.energy_after) << "\nseconds\t" << r.seconds << "\ncpu_seconds\t" << r.cpu_seconds << "\n";
@@ -47,6 +48,7 @@ CaseResult run_case(const std::string& dir) {
     r.component = d.verdict.component;
     r.channel = d.verdict.channel;
     for (const auto& p : d.verdict.parameters) r.parameters[p.name] = p.value;
+    r.indistinguishable = d.verdict.indistinguishable;
     r.energy_before = d.holdout_before.energy_error_pct;
     r.energy_after = d.holdout_after.energy_error_pct;
   } catch (const std::exception& e) {
@@ -83,6 +85,7 @@ CaseResult read_result(const std::string& dir) {
     else if (key == "energy_after") r.energy_after = number();
     else if (key == "seconds") r.seconds = std::stod(value);
     else if (key == "cpu_seconds") r.cpu_seconds = std::stod(value);
+    else if (key == "indistinguishable") r.indistinguishable.push_back(value);
     else if (key == "parameter") {
       const auto second = value.find('\t');
       if (second != std::string::npos) r.parameters[value.substr(0, second)] = std::stod(value.substr(second + 1));
