@@ -8,15 +8,15 @@ namespace lever::diagnose {
 namespace {
 
 // Energy error when both battery.v and battery.i are measured: over the samples where both are.
-void energy_error(const Recording& rec, const std::vector<std::string>& names,
+void energy_error(const Recording& rec, const ModelRoles& roles, const std::vector<std::string>& names,
                   const std::vector<std::vector<double>>& model, Baseline& out) {
-  const RecordingColumn* v = rec.find("battery.v");
-  const RecordingColumn* i = rec.find("battery.i");
+  const RecordingColumn* v = rec.find(roles.battery_v());
+  const RecordingColumn* i = rec.find(roles.battery_i());
   if (!v || !i) return;
   std::size_t mv = 0, mi = 0;
   for (std::size_t s = 0; s < names.size(); ++s) {
-    if (names[s] == "battery.v") mv = s;
-    if (names[s] == "battery.i") mi = s;
+    if (names[s] == roles.battery_v()) mv = s;
+    if (names[s] == roles.battery_i()) mi = s;
   }
   std::vector<bool> present(rec.time.size());
   for (std::size_t k = 0; k < present.size(); ++k) present[k] = !std::isnan(v->values[k]) && !std::isnan(i->values[k]);
@@ -35,7 +35,7 @@ Baseline run_baseline(const SimulatedRecording& run) {
   out.started = run.started;
   for (std::size_t s = 0; s < run.measured.size(); ++s)
     out.signals.push_back({run.measured[s], error_figures(run.recording.find(run.measured[s])->values, run.simulated[s])});
-  energy_error(run.recording, run.measured, run.simulated, out);
+  energy_error(run.recording, run.roles, run.measured, run.simulated, out);
   return out;
 }
 

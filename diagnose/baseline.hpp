@@ -20,8 +20,8 @@ struct Baseline {
   std::vector<std::string> driven;       // columns that drove model inputs
   std::vector<std::string> started;      // "instance.parameter = value" the recording set (its start)
   std::vector<SignalBaseline> signals;   // every measured column, in file order
-  // (measured - model) / |model| of the integral of battery.v*battery.i, in %; only when both
-  // battery.v and battery.i are measured.
+  // (measured - model) / |model| of the integral of v*i at the pack's terminals (ModelRoles:
+  // battery.v and battery.i in the Volt), in %; only when both are measured.
   std::optional<double> battery_energy_error_pct;
   double measured_energy = 0.0, model_energy = 0.0;  // [J], when the error is given
 };

@@ -66,7 +66,7 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
   EffectSize size;
   size.coldest_temperature = INFINITY, size.warmest_temperature = -INFINITY;
   for (const SimulatedRecording& run : base_runs)
-    if (auto T = run.context.find("battery.T"); T != run.context.end())
+    if (auto T = run.context.find(run.roles.battery_T()); T != run.context.end())
       for (double x : T->second) size.coldest_temperature = std::min(size.coldest_temperature, x),
                                  size.warmest_temperature = std::max(size.warmest_temperature, x);
 

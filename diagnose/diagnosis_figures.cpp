@@ -22,8 +22,8 @@ HoldoutFigures figures(const std::vector<SimulatedRecording>& runs, const std::s
       auto& p = pooled[name];
       p.first.insert(p.first.end(), m.begin(), m.end());
       p.second.insert(p.second.end(), run.simulated[s].begin(), run.simulated[s].end());
-      if (name == "battery.v") mv = m, sv = run.simulated[s];
-      if (name == "battery.i") mi = m, si = run.simulated[s];
+      if (name == run.roles.battery_v()) mv = m, sv = run.simulated[s];
+      if (name == run.roles.battery_i()) mi = m, si = run.simulated[s];
     }
     if (mv.empty() || mi.empty()) continue;
     std::vector<bool> present(mv.size());
@@ -48,8 +48,8 @@ RecordingTraces traces_of(const SimulatedRecording& run, bool held_out, const st
     t.before.push_back(run.simulated[s]);
   }
   t.windows = windows;
-  if (auto v = run.context.find("body.v"); v != run.context.end()) t.speed = v->second;
-  if (auto p = run.context.find("battery.P"); p != run.context.end()) t.power = p->second;
+  if (auto v = run.context.find(run.roles.speed()); v != run.context.end()) t.speed = v->second;
+  if (auto p = run.context.find(run.roles.battery_P()); p != run.context.end()) t.power = p->second;
   return t;
 }
 

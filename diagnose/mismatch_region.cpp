@@ -106,15 +106,15 @@ Mismatch locate_mismatch(const SimulatedRecording& run, const WindowSettings& se
     out.signals.push_back(
         locate_in_time(run.measured[s], rec.time, rec.find(run.measured[s])->values, run.simulated[s], settings));
   OperatingPoint op;
-  if (auto v = run.context.find("body.v"); v != run.context.end()) {
+  if (auto v = run.context.find(run.roles.speed()); v != run.context.end()) {
     op.speed = v->second;
-    const bool driven = std::find(run.driven.begin(), run.driven.end(), "body.v") != run.driven.end();
-    if (const RecordingColumn* measured = rec.find("body.v"); measured && !driven)
+    const bool driven = std::find(run.driven.begin(), run.driven.end(), run.roles.speed()) != run.driven.end();
+    if (const RecordingColumn* measured = rec.find(run.roles.speed()); measured && !driven)
       for (std::size_t k = 0; k < op.speed.size(); ++k)
         if (!std::isnan(measured->values[k])) op.speed[k] = measured->values[k];  // the measurement where there is one
   }
-  if (auto p = run.context.find("battery.P"); p != run.context.end()) op.power = p->second;
-  if (const RecordingColumn* T = rec.find("battery.T")) op.temperature = T->values;
+  if (auto p = run.context.find(run.roles.battery_P()); p != run.context.end()) op.power = p->second;
+  if (const RecordingColumn* T = rec.find(run.roles.battery_T())) op.temperature = T->values;
   out.regions = bin_by_region(op, out.signals);
 
   std::vector<std::vector<TimeWindow>> lists;

@@ -47,7 +47,7 @@ std::vector<SimulatedRecording> RecordingSet::simulate(const NetlistEdit& edit) 
             if (i.name == s.instance) i.parameters[s.parameter] = generated_value(s.value, recordings_[k].file + ": inferred start");
         if (edit) edit(n, l);
       };
-      return simulate_recording(model_path_, recordings_[k], default_context(), started);
+      return simulate_recording(model_path_, recordings_[k], started);
     }));
   std::vector<SimulatedRecording> runs;
   for (auto& p : pending) runs.push_back(p.get());
@@ -83,7 +83,7 @@ Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const 
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs) {
   double e = 0.0;
   for (const SimulatedRecording& run : runs) {
-    const auto p = run.context.find("battery.P");
+    const auto p = run.context.find(run.roles.battery_P());
     if (p == run.context.end()) continue;
     const std::vector<double>& t = run.recording.time;
     for (std::size_t k = 1; k < t.size(); ++k) e += 0.5 * (p->second[k] + p->second[k - 1]) * (t[k] - t[k - 1]);

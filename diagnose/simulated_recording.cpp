@@ -25,20 +25,12 @@ std::vector<double> at_times(const Results& results, std::size_t s, const std::v
 
 }  // namespace
 
-const std::vector<std::string>& default_context() {
-  static const std::vector<std::string> names{"body.v",   "battery.P", "battery.v",    "battery.T",
-                                              "battery.P_ohmic", "mga.P_dc", "mga.P_loss", "mgb.P_dc",
-                                              "mgb.P_loss", "aux_pump.P_elec"};
-  return names;
-}
-
-SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path,
-                                      const std::vector<std::string>& context) {
-  return simulate_recording(model_path, read_recording(recording_path), context);
+SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path) {
+  return simulate_recording(model_path, read_recording(recording_path));
 }
 
 SimulatedRecording simulate_recording(const std::string& model_path, const Recording& recording,
-                                      const std::vector<std::string>& context, const NetlistEdit& edit) {
+                                      const NetlistEdit& edit) {
   SimulatedRecording out;
   out.path = recording.file;
   out.recording = recording;
@@ -62,8 +54,9 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
     out.measured.push_back(c.name);
     outputs.push_back(model->system.find(c.name));
   }
+  out.roles = model_roles(*model);
   std::vector<std::string> context_found;
-  for (const std::string& name : context) {
+  for (const std::string& name : context_signals(*model, out.roles)) {
     const VarId v = model->system.find(name);
     if (v == kNoVar || std::find(observable.begin(), observable.end(), v) == observable.end()) continue;
     context_found.push_back(name);

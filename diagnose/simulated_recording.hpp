@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "diagnose/model_roles.hpp"
 #include "diagnose/recording.hpp"
 
 namespace lever::diagnose {
@@ -20,22 +21,18 @@ struct SimulatedRecording {
   std::map<std::string, std::vector<double>> context;  // model signals asked for beside them, when the model has them
   std::shared_ptr<const Model> model;           // its structure: where a mismatch sits (mismatch_component)
   std::vector<std::string> started;             // start parameters taken from the recording (start_from_recording)
+  ModelRoles roles;                             // the pack and the body, by type
 };
 
-// The context every diagnose simulation samples beside the measured columns.
-const std::vector<std::string>& default_context();
-
 // Reads the recording, loads the netlist driven by it, simulates to the recording's end and samples
-// the measured columns and `context` (e.g. body.v, battery.P; the bus voltage and the DC-bus
-// consumers' powers that mismatch_component compares a residual with). Bad recordings and netlists:
-// InputError; solver failure: SolverError.
+// the measured columns and the context (context_signals: the body's speed, the pack's power,
+// voltage and temperature, every instance's power variables, which mismatch_component compares
+// a residual with). Bad recordings and netlists: InputError; solver failure: SolverError.
 // The recording's measured states start the model (start_from_recording), its relative tolerance
 // is at most 1e-5 (finite differences of simulations need it). `edit` changes the
 // netlist further before it is built (a candidate effect of diagnose, inserted).
-SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path,
-                                      const std::vector<std::string>& context = default_context());
+SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path);
 SimulatedRecording simulate_recording(const std::string& model_path, const Recording& recording,
-                                      const std::vector<std::string>& context = default_context(),
                                       const NetlistEdit& edit = {});
 
 }  // namespace lever::diagnose

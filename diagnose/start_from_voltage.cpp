@@ -34,7 +34,7 @@ Recording first_seconds(const Recording& r) {
 // Mean measured - simulated of `column` over the window with `instance`.SOC_start = soc (NaN: as written).
 double mean_residual(const std::string& model_path, const Recording& window, const std::string& instance,
                      const std::string& column, double soc, std::shared_ptr<const Model>* model = nullptr) {
-  const SimulatedRecording run = simulate_recording(model_path, window, {}, [&](Netlist& n, const Library&) {
+  const SimulatedRecording run = simulate_recording(model_path, window, [&](Netlist& n, const Library&) {
     if (std::isnan(soc)) return;
     for (InstanceDecl& i : n.components)
       if (i.name == instance) i.parameters["SOC_start"] = generated_value(soc, window.file + ": SOC from the voltage");

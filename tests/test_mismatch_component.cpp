@@ -69,7 +69,8 @@ TEST(MismatchComponent, MissingAuxLoadIsInAuxPump) {
   }));
   ASSERT_EQ(m.flagged, (std::vector<std::string>{"battery.i"}));
   EXPECT_EQ(m.component, "aux_pump") << all(m.evidence);
-  EXPECT_NE(m.evidence[0].find("in component aux_pump (residual power correlates 1.00 with its load, aux_pump.P_elec)"),
+  // P_elec or P_demand: the pump's powers are the same signal here
+  EXPECT_NE(m.evidence[0].find("in component aux_pump (residual power correlates 1.00 with its load, aux_pump.P_"),
             std::string::npos) << m.evidence[0];
 }
 
