@@ -190,6 +190,24 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     if (a.result.passed != b.result.passed) return a.result.passed;
     return score(a) < score(b);
   });
+  // Among effects the fitting recordings cannot tell apart (within the indistinguishable window
+  // of the best), the held-out recordings decide: the effect that predicts them best leads. Each
+  // effect competes with its best-ranked placement only: where an effect sits (one motor's
+  // shaft or the other's) the held-out gain, nearly equal, would decide by noise.
+  const auto alike = [&](const Scored& s) {
+    return s.result.passed && score(s) - score(scored.front()) < kGateSettings.indistinguishable_bic;
+  };
+  if (!scored.empty() && scored.front().result.passed && !holdout.empty()) {
+    std::size_t lead = 0;
+    std::vector<std::string> seen{scored.front().result.effect};
+    for (std::size_t k = 1; k < scored.size() && alike(scored[k]); ++k) {
+      if (std::find(seen.begin(), seen.end(), scored[k].result.effect) != seen.end()) continue;
+      seen.push_back(scored[k].result.effect);
+      if (scored[k].result.holdout_gain_pct > scored[lead].result.holdout_gain_pct) lead = k;
+    }
+    std::rotate(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(lead),
+                scored.begin() + static_cast<std::ptrdiff_t>(lead) + 1);
+  }
   for (const Scored& s : scored) d.candidates.push_back(s.result);
 
   d.holdout_before = figures(hold_runs);
@@ -207,10 +225,9 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     d.verdict.component = w.result.component;
     d.verdict.channel = w.result.channel;
     d.verdict.parameters = w.result.parameters;
+    const double best = std::min(score(w), scored.size() > 1 ? score(scored[1]) : score(w));
     for (std::size_t k = 1; k < scored.size(); ++k)
-      if (scored[k].result.passed && scored[k].result.delta_bic + scored[k].result.prior_penalty -
-                                             w.result.delta_bic - w.result.prior_penalty <
-                                         kGateSettings.indistinguishable_bic)
+      if (scored[k].result.passed && score(scored[k]) - best < kGateSettings.indistinguishable_bic)
         d.verdict.indistinguishable.push_back(scored[k].result.effect + "@" +
                                               (scored[k].result.channel.empty() ? scored[k].result.component : scored[k].result.channel));
     const double offset = w.candidate.edit ? 0.0 : w.fit.values[0];
