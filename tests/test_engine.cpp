@@ -56,4 +56,14 @@ TEST(Engine, FuelCutAndEngineOffDragWithFrictionAndBurnNothing) {
   }
 }
 
+TEST(Engine, IdleGovernorRunsTheUnloadedEngineUpToIdleOnFrictionFuel) {
+  const SignalTable s = to_signal_table(simulate_netlist(test_model("engine_idle.toml")));
+  const double w_idle = 1000 * kRpm;
+  EXPECT_NEAR(s.column("engine.w").back(), w_idle, 1e-6 * w_idle);
+  EXPECT_NEAR(s.column("engine.tau").back(), 0.0, 1e-6);
+  // FMEP at 1000 rpm: 97 + 15 + 5 = 117 kPa; idle fuel = friction power / eta_i
+  const double tau_fric = 117e3 * 1.49e-3 / (4 * M_PI);
+  EXPECT_NEAR(s.column("engine.P_fuel").back(), tau_fric * w_idle / 0.44, 1e-6 * tau_fric * w_idle / 0.44);
+}
+
 }  // namespace lever::test
