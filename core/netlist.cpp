@@ -48,7 +48,7 @@ Netlist read_netlist_file(const std::string& path, std::vector<std::string>& ope
   Netlist net;
   net.file = path;
   net.base_dir = directory_of(path);
-  expect_keys(root, path, "the netlist", {"model", "settings", "components", "connections", "summary", "plots"});
+  expect_keys(root, path, "the netlist", kNetlistSections);
   if (auto m = root.get("model")) {
     const toml::table* t = m->as_table();
     if (!t) throw InputError("[model] must be a table", location(*m, path));

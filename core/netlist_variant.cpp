@@ -7,6 +7,7 @@
 
 #include "core/library.hpp"
 #include "core/name_list.hpp"
+#include "core/netlist.hpp"
 #include "core/summary.hpp"
 #include "core/toml_reader.hpp"
 
@@ -266,7 +267,7 @@ std::optional<BaseRef> variant_base(const toml::table& root, const std::string& 
 
 void apply_variant(const toml::table& root, const std::string& file, const BaseRef& base, Netlist& net) {
   // [plots] is the CLI's, read through inherited_section, like this file's bases'.
-  expect_keys(root, file, "the variant netlist", {"model", "settings", "components", "connections", "summary", "plots"});
+  expect_keys(root, file, "the variant netlist", kNetlistSections);
   const toml::table& model = *model_table(root);
   expect_keys(model, file, "[model]", {"name", "doc", "library", "base", "remove", "remove_summary"});
   VariantEdit edit;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "apps/lever/commands.hpp"
+#include "apps/lever/drive_modes.hpp"
 #include "core/model.hpp"
 
 namespace lever::cli {
@@ -25,11 +26,14 @@ std::function<int()> add_inspect(CLI::App& app) {
   auto equations = std::make_shared<bool>(false);
   auto variables = std::make_shared<bool>(false);
   auto constraints = std::make_shared<bool>(false);
+  auto mode_name = std::make_shared<std::string>();
   cmd->add_option("model", *model_path, "netlist (.toml)")->required();
   cmd->add_flag("--equations", *equations, "list the equations");
   cmd->add_flag("--variables", *variables, "list the variables");
   cmd->add_flag("--constraints", *constraints,
                 "list the constraint forces (planetary tooth forces, clutch torques) with the equations that define them");
+  cmd->add_option("--mode", *mode_name,
+                  "with --constraints: only those acting in this mode of the netlist's [modes] (the clutches it locks)");
   return [=]() {
     auto model = load_model(*model_path);
     const FlatSystem& sys = model->system;
@@ -49,11 +53,35 @@ std::function<int()> add_inspect(CLI::App& app) {
         std::cout << "\n";
       }
     }
+    if (!mode_name->empty() && !*constraints) throw InputError("--mode lists constraint forces: give --constraints too");
     if (*constraints) {
-      std::vector<VarId> forces;
-      for (VarId v = 0; v < sys.variables.size(); ++v)
-        if (sys.variables[v].constraint) forces.push_back(v);
-      std::cout << "constraint forces (" << forces.size() << "):\n";
+      std::vector<VarId> forces, idle;
+      const DriveModes modes = mode_name->empty() ? DriveModes{} : read_drive_modes(*model_path, *model);
+      const DriveMode* mode = nullptr;
+      if (!mode_name->empty()) {
+        mode = modes.find(*mode_name);
+        if (!mode) {
+          std::string known;
+          for (const DriveMode& m : modes.modes) known += (known.empty() ? "" : ", ") + m.name;
+          throw InputError("--mode " + *mode_name + ": the netlist's [modes] " +
+                               (known.empty() ? std::string("section is missing") : "has " + known),
+                           SourceLoc{*model_path});
+        }
+      }
+      for (VarId v = 0; v < sys.variables.size(); ++v) {
+        if (!sys.variables[v].constraint) continue;
+        if (!mode || constraint_acts_in(sys.variables[v].component, *mode, modes)) forces.push_back(v);
+        else idle.push_back(v);
+      }
+      if (mode) {
+        std::cout << "mode " << mode->name;
+        if (!modes.signal.empty()) std::cout << " (" << modes.signal << " = " << mode->value << ")";
+        std::cout << ": " << mode->doc << "\n";
+        std::cout << "locked:";
+        for (const std::string& l : mode->locked) std::cout << " " << l;
+        std::cout << (mode->locked.empty() ? " none\n" : "\n");
+      }
+      std::cout << (mode ? "active constraint forces (" : "constraint forces (") << forces.size() << "):\n";
       for (VarId v : forces) {
         const FlatVariable& var = sys.variables[v];
         std::cout << "  " << var.name << (var.unit.empty() ? "" : " [" + var.unit + "]") << ": " << var.doc << "\n";
@@ -65,6 +93,11 @@ std::function<int()> add_inspect(CLI::App& app) {
           if (!eq.where.file.empty()) std::cout << "  [" << eq.where.file << ":" << eq.where.line << "]";
           std::cout << "\n";
         }
+      }
+      if (mode) {
+        std::cout << "not acting in " << mode->name << " (free or slipping: their torque is the friction law's, not a constraint):";
+        for (VarId v : idle) std::cout << " " << sys.variables[v].name;
+        std::cout << (idle.empty() ? " none\n" : "\n");
       }
     }
     if (*variables || all) {
