@@ -7,24 +7,15 @@
 
 #include "tests/support/run_lever.hpp"
 #include "tests/support/signal_table.hpp"
+#include "tests/support/summary_json.hpp"
 
 namespace {
 
+using lever::test::json_number;
 using lever::test::read_file;
 using lever::test::run_lever;
 using lever::test::ScratchDirectory;
 using lever::test::source_path;
-
-// The number after "key": in a JSON text, looked up by a path of keys ("energy_MJ", "mgb").
-double json_number(const std::string& json, const std::vector<std::string>& path) {
-  std::size_t at = 0;
-  for (const std::string& key : path) {
-    at = json.find("\"" + key + "\": ", at);
-    if (at == std::string::npos) return NAN;
-    at += key.size() + 4;
-  }
-  return std::strtod(json.c_str() + at, nullptr);
-}
 
 struct CycleRun {
   std::string json;
