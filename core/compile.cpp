@@ -36,14 +36,6 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
   inputs_.push_back(sys_.initial);
   find_time_events();
   find_discrete_only_relations(residuals, constraints);
-  std::unordered_map<VarId, std::size_t> relation_of_var;
-  for (std::size_t k = 0; k < relations_.size(); ++k) relation_of_var[relations_[k].var] = k;
-  for (ExprId u : updates) {
-    std::vector<std::size_t>& read = update_relations_.emplace_back();
-    for (VarId v : pool.variables(u))
-      if (auto it = relation_of_var.find(v); it != relation_of_var.end()) read.push_back(it->second);
-    std::sort(read.begin(), read.end());
-  }
   std::vector<ExprId> crossings, slopes;
   for (const Relation& r : relations_) {
     slopes.push_back(r.has_time_slope ? r.time_slope : pool.zero());

@@ -88,7 +88,6 @@ class CompiledDae {
   // present mode (EventHandler masks it otherwise).
   bool only_in_discrete_updates(std::size_t k) const { return relations_[k].only_discrete; }
   // The relations discrete variable d's update reads (indices, ascending).
-  const std::vector<std::size_t>& relations_read_by_update(std::size_t d) const { return update_relations_[d]; }
   // dg_k/dt of the time-event relations (0 for the others), constant between events.
   void crossing_slopes(double t, const double* y, const double* yp, double* slopes) const;
   // New values of the discrete variables from the current state (one pass of event iteration).
@@ -114,7 +113,6 @@ class CompiledDae {
   std::vector<Relation> relations_;
   std::unordered_map<ExprId, std::size_t> relation_of_node_;
   std::vector<ExprId> frozen_value_of_;
-  std::vector<std::vector<std::size_t>> update_relations_;  // per discrete variable
   std::size_t event_state_offset_ = 0, initial_slot_ = 0;
 
   FlatSystem& sys_;

@@ -1,5 +1,8 @@
 #include "solvers/events.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -188,32 +191,35 @@ void EventHandler::settle(double t, std::vector<double>& y, std::vector<double>&
                     relation_names(flipping));
 }
 
-// A relation read only by discrete updates matters between events only if some update's value
-// depends on it in the present mode: a free clutch's "sa > tau0_max" is read only under
-// pre(mode) == 0 and would otherwise stop the integrator each time the slip acceleration changes
-// sign (393 of 472 events on a Volt UDDS run). The updates are evaluated with every such
-// relation unknown (three-valued logic); those whose value stays determined do not depend on
-// them, and a relation is watched only if an update that it feeds came out unknown.
+// A relation read only by discrete updates matters between events only if its crossing could
+// change some update's value in the present mode: a free clutch's "sa > tau0_max" is read only
+// under pre(mode) == 0 and would otherwise stop the integrator each time the slip acceleration
+// changes sign (393 of 472 events on a Volt UDDS run), and the lower edge of a hysteresis band
+// cannot change a switch that is already on. Masked relations may change unseen, so the test is
+// three-valued: relations are made unknown one at a time, greedily, and one stays unknown only if
+// every update keeps its value with it and all those before it unknown. (Making them all unknown
+// at once, as this first did, watched every relation of an update that reads several: 1,706
+// events on the Volt's US06 with the engine, most of them idle.)
 void EventHandler::mask_irrelevant_relations(double t, const std::vector<double>& y, const std::vector<double>& yp) {
   const std::size_t nr = dae_.relation_count();
   active_.assign(nr, 1);
   if (layout_.discrete_vars.empty()) return;
   auto relations = dae_.relation_state();
   const std::vector<double> held(relations.begin(), relations.end());
-  bool any = false;
-  for (std::size_t k = 0; k < nr; ++k)
-    if (dae_.only_in_discrete_updates(k)) {
-      relations[k] = std::numeric_limits<double>::quiet_NaN();
-      active_[k] = 0;
-      any = true;
+  std::vector<double> now(layout_.discrete_vars.size()), trial(now.size());
+  bool evaluated = false;
+  for (std::size_t k = 0; k < nr; ++k) {
+    if (!dae_.only_in_discrete_updates(k)) continue;
+    if (!evaluated) {
+      dae_.discrete_update(t, y.data(), yp.data(), now.data());
+      evaluated = true;
     }
-  if (!any) return;
-  std::vector<double> updated(layout_.discrete_vars.size());
-  dae_.discrete_update(t, y.data(), yp.data(), updated.data());
+    relations[k] = std::numeric_limits<double>::quiet_NaN();
+    dae_.discrete_update(t, y.data(), yp.data(), trial.data());
+    if (trial == now) active_[k] = 0;  // a NaN in trial never compares equal
+    else relations[k] = held[k];
+  }
   std::copy(held.begin(), held.end(), relations.begin());
-  for (std::size_t d = 0; d < updated.size(); ++d)
-    if (std::isnan(updated[d]))
-      for (std::size_t k : dae_.relations_read_by_update(d)) active_[k] = 1;
 }
 
 std::string EventHandler::relation_names(const std::set<std::size_t>& relations) const {

@@ -107,7 +107,7 @@ TEST_F(CoupledClutches, OneSymbolicFactorizationServesEveryMode) {
   options.linear_solver = LinearSolver::Klu;
   SolverStats stats;
   const Results klu = simulate(*model->dae, model->system, model->layout, options, model->observable_variables(), &stats);
-  EXPECT_GT(stats.events, 20);
+  EXPECT_GT(stats.events, 10);  // the clutches' mode switches (13)
   EXPECT_GT(stats.factorizations, stats.events);
   EXPECT_EQ(stats.symbolic_analyses, 1);
   // The same trajectory as a dense LU run, within the integration tolerance.
