@@ -101,7 +101,9 @@ TEST(Baseline, ItsOwnRecordingFedBackMatchesToTheSolverTolerance) {
   ASSERT_EQ(b.signals.size(), 4u);  // body.v, battery.v, battery.i, battery.T: the drive is no measurement
   for (const auto& s : b.signals) {
     EXPECT_EQ(s.figures.samples, 61u) << s.name;
-    if (s.name != "battery.T") EXPECT_LT(s.figures.nrmse, kSolverNrmse) << s.name;
+    if (s.name != "battery.T") {
+      EXPECT_LT(s.figures.nrmse, kSolverNrmse) << s.name;
+    }
   }
   EXPECT_LT(signal(b, "battery.T").figures.rmse, 1e-3);  // [K]; its range here is 0.01 K
   ASSERT_TRUE(b.battery_energy_error_pct.has_value());
