@@ -34,8 +34,8 @@ std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) 
 Diagnosis run_diagnosis(const DiagnoseRequest& request) {
   const auto started = std::chrono::steady_clock::now();
   Diagnosis d;
-  const RecordingSet fitting(request.model, request.recordings);
-  const RecordingSet holdout(request.model, request.holdouts);
+  const RecordingSet fitting(request.model, request.recordings, request.map);
+  const RecordingSet holdout(request.model, request.holdouts, request.map);
   int done = 0, total = 0;
   auto tick = [&](const std::string& what) {
     ++done;

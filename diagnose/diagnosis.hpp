@@ -21,6 +21,8 @@ struct DiagnoseRequest {
   unsigned seed = 1;                       // multi-start order of the fits (results are deterministic per seed)
   // Called as the fits progress: done and total evaluations (simulations of all fitting recordings).
   std::function<void(int done, int total, const std::string& what)> progress;
+  // Column map applied to every recording and holdout (foreign logs, log_map.hpp); "": lever's format.
+  std::string map;
 };
 
 struct FittedParameter {

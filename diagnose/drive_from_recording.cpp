@@ -44,7 +44,7 @@ RecordingDrive::~RecordingDrive() {
   for (const std::string& f : files_) std::filesystem::remove(f, ignored);
 }
 
-void RecordingDrive::apply(Netlist& netlist, const Library& library) {
+void RecordingDrive::drive_inputs(Netlist& netlist, const Library& library) {
   for (InstanceDecl& instance : netlist.components) {
     if (instance.type != kCycleType) continue;
     const ComponentType* type = library.find(instance.type);
@@ -64,9 +64,17 @@ void RecordingDrive::apply(Netlist& netlist, const Library& library) {
       driven_.insert(name);
     }
   }
+}
+
+void RecordingDrive::stop_at_end(Netlist& netlist) const {
   if (!(recording_.time.back() > netlist.settings.start_time))
     throw InputError("the recording ends at or before the model's start time", SourceLoc{recording_.file, 0, 0});
   netlist.settings.stop_time = recording_.time.back();
+}
+
+void RecordingDrive::apply(Netlist& netlist, const Library& library) {
+  drive_inputs(netlist, library);
+  stop_at_end(netlist);
   // Output as often as the recording samples: interpolating a 1 s grid to 10 Hz samples leaves a
   // residual of its own wherever the current changes fast (a launch, a brake).
   std::vector<double> steps;

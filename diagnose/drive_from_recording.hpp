@@ -18,10 +18,13 @@ class RecordingDrive {
   RecordingDrive(const RecordingDrive&) = delete;
   RecordingDrive& operator=(const RecordingDrive&) = delete;
 
-  // The NetlistEdit: points every top-level DriveCycle whose output the recording holds at a
-  // temporary CSV of that column, sets the stop time to the recording's last time and the
-  // output interval to its median sample spacing when that is finer than the netlist's.
+  // The NetlistEdit: drive_inputs, stop_at_end, and the output interval set to the recording's
+  // median sample spacing when that is finer than the netlist's.
   void apply(Netlist& netlist, const Library& library);
+  // Points every top-level DriveCycle whose output the recording holds at a temporary CSV of that column.
+  void drive_inputs(Netlist& netlist, const Library& library);
+  // Sets the stop time to the recording's last time (InputError when that is not after the start).
+  void stop_at_end(Netlist& netlist) const;
 
   // Columns found to drive an input by apply(); every other column is a measurement.
   bool drives(const std::string& column) const { return driven_.count(column) > 0; }

@@ -24,16 +24,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) return cells;
-    start = comma + 1;
-  }
-}
-
 bool skipped(std::string_view line) {
   line = trim(line);
   return line.empty() || line.front() == '#';
@@ -41,6 +31,14 @@ bool skipped(std::string_view line) {
 
 bool is_nan_text(std::string_view s) {
   return s.size() == 3 && std::tolower(s[0]) == 'n' && std::tolower(s[1]) == 'a' && std::tolower(s[2]) == 'n';
+}
+
+// "column 'battery.i'", with the log's header when a map named it.
+std::string column_label(const Recording& rec, const RecordingColumn& column) {
+  std::string label = "column '" + column.name + "'";
+  if (const auto mapped = rec.mapped_from.find(column.name); mapped != rec.mapped_from.end())
+    label += " (log column '" + mapped->second.log_column + "')";
+  return label;
 }
 
 // "battery.v [V]" -> name and unit text; no brackets: the unit is SI, left empty.
@@ -65,20 +63,96 @@ RecordingColumn parse_header(std::string_view cell, const SourceLoc& where) {
   return column;
 }
 
-double parse_cell(std::string_view text, const std::string& column, const SourceLoc& where) {
+double parse_cell(std::string_view text, const std::string& label, const SourceLoc& where) {
   if (text.empty() || is_nan_text(text)) return kMissing;
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw InputError("column '" + column + "': '" + std::string(text) + "' is not a number", where);
+    throw InputError(label + ": '" + std::string(text) + "' is not a number", where);
   return value;
+}
+
+// One row's cell for `conversion`, in SI (NaN when missing or past the row's end).
+double read_cell(const std::vector<std::string_view>& cells, const table::CellConversion& conversion,
+                 const std::string& path, int line_number) {
+  const std::string_view text = conversion.cell < cells.size() ? cells[conversion.cell] : std::string_view{};
+  const SourceLoc where{path, line_number, int(conversion.cell + 1)};
+  return parse_cell(text, conversion.label, where) * conversion.scale + conversion.offset;
 }
 
 }  // namespace
 
+namespace table {
+
+std::vector<std::string_view> split_cells(std::string_view line, char separator) {
+  std::vector<std::string_view> cells;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = line.find(separator, start);
+    cells.push_back(trim(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
+    if (end == std::string_view::npos) return cells;
+    start = end + 1;
+  }
+}
+
+bool read_header_line(std::istream& in, std::string& line, int& line_number) {
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // UTF-8 byte order mark
+    if (!skipped(line)) return true;
+  }
+  return false;
+}
+
+CellConversion convert_cell(std::string label, std::size_t cell, const Unit& unit, double log_scale, double log_offset) {
+  return CellConversion{std::move(label), cell, log_scale * unit.scale, log_offset * unit.scale + unit.offset};
+}
+
+void read_rows(std::istream& in, int line_number, const RowLayout& layout, Recording& rec) {
+  const std::string& path = rec.file;
+  const std::string& time_label = layout.time.label;
+  std::string line;
+  int previous_line = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (skipped(line)) continue;
+    const std::vector<std::string_view> cells = split_cells(line, layout.separator);
+    if (cells.size() > layout.header_cells)
+      throw InputError("row has " + std::to_string(cells.size()) + " cells but the header has " +
+                           std::to_string(layout.header_cells),
+                       SourceLoc{path, line_number, int(layout.header_cells + 1)});
+    const SourceLoc time_loc{path, line_number, int(layout.time.cell + 1)};
+    const double t = read_cell(cells, layout.time, path, line_number);
+    if (std::isnan(t)) throw InputError(time_label + ": the time is missing", time_loc);
+    if (!rec.time.empty() && !(t > rec.time.back()))
+      throw InputError(time_label + ": time must be strictly increasing, but " + number_text(t) +
+                           (t == rec.time.back() ? " repeats" : " is less than") + " the time " +
+                           number_text(rec.time.back()) + " on line " + std::to_string(previous_line),
+                       time_loc);
+    rec.time.push_back(t);
+    previous_line = line_number;
+    const auto read_into = [&](std::vector<RecordingColumn>& columns, const std::vector<CellConversion>& conversions) {
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        columns[c].values.push_back(read_cell(cells, conversions[c], path, line_number));
+    };
+    read_into(rec.columns, layout.columns);
+    read_into(rec.context, layout.context);
+  }
+  if (rec.time.size() < 2)
+    throw InputError("the recording needs at least 2 rows, found " + std::to_string(rec.time.size()),
+                     SourceLoc{path, line_number, 0});
+}
+
+}  // namespace table
+
 const RecordingColumn* Recording::find(const std::string& name) const {
   for (const RecordingColumn& c : columns)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const RecordingColumn* Recording::find_context(const std::string& name) const {
+  for (const RecordingColumn& c : context)
     if (c.name == name) return &c;
   return nullptr;
 }
@@ -91,15 +165,10 @@ Recording read_recording(const std::string& path) {
 
   std::string line;
   int line_number = 0;
-  std::vector<std::string_view> cells;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // UTF-8 byte order mark
-    if (!skipped(line)) break;
-  }
-  if (skipped(line)) throw InputError("the recording has no header row", SourceLoc{path, 0, 0});
+  if (!table::read_header_line(in, line, line_number))
+    throw InputError("the recording has no header row", SourceLoc{path, 0, 0});
   rec.header_line = line_number;
-  cells = split(line);
+  const std::vector<std::string_view> cells = table::split_cells(line, ',');
 
   const RecordingColumn time = parse_header(cells[0], SourceLoc{path, line_number, 1});
   if (time.name != "time")
@@ -107,43 +176,19 @@ Recording read_recording(const std::string& path) {
                      SourceLoc{path, line_number, 1});
   if (!time.unit_text.empty() && !(time.unit.dim == parse_unit("s").dim))
     throw InputError("column 'time': unit '" + time.unit_text + "' is not a time", SourceLoc{path, line_number, 1});
+  table::RowLayout layout;
+  layout.header_cells = cells.size();
+  layout.time = table::convert_cell("column 'time'", 0, time.unit);
   std::set<std::string> seen;
   for (std::size_t c = 1; c < cells.size(); ++c) {
     const SourceLoc where{path, line_number, int(c + 1)};
     rec.columns.push_back(parse_header(cells[c], where));
     if (!seen.insert(rec.columns.back().name).second)
       throw InputError("column '" + rec.columns.back().name + "' appears twice", where);
+    layout.columns.push_back(
+        table::convert_cell("column '" + rec.columns.back().name + "'", c, rec.columns.back().unit));
   }
-
-  int previous_line = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (skipped(line)) continue;
-    cells = split(line);
-    if (cells.size() > rec.columns.size() + 1)
-      throw InputError("row has " + std::to_string(cells.size()) + " cells but the header has " +
-                           std::to_string(rec.columns.size() + 1),
-                       SourceLoc{path, line_number, int(rec.columns.size() + 2)});
-    const SourceLoc time_loc{path, line_number, 1};
-    const double t = parse_cell(cells[0], "time", time_loc) * time.unit.scale;
-    if (std::isnan(t)) throw InputError("column 'time': the time is missing", time_loc);
-    if (!rec.time.empty() && !(t > rec.time.back()))
-      throw InputError("column 'time': time must be strictly increasing, but " + number_text(t) +
-                           (t == rec.time.back() ? " repeats" : " is less than") + " the time " +
-                           number_text(rec.time.back()) + " on line " + std::to_string(previous_line),
-                       time_loc);
-    rec.time.push_back(t);
-    previous_line = line_number;
-    for (std::size_t c = 0; c < rec.columns.size(); ++c) {
-      RecordingColumn& column = rec.columns[c];
-      const std::string_view text = c + 1 < cells.size() ? cells[c + 1] : std::string_view{};
-      const double v = parse_cell(text, column.name, SourceLoc{path, line_number, int(c + 2)});
-      column.values.push_back(v * column.unit.scale + column.unit.offset);
-    }
-  }
-  if (rec.time.size() < 2)
-    throw InputError("the recording needs at least 2 rows, found " + std::to_string(rec.time.size()),
-                     SourceLoc{path, line_number, 0});
+  table::read_rows(in, line_number, layout, rec);
   return rec;
 }
 
@@ -151,11 +196,14 @@ void check_against_model(const Recording& rec, const FlatSystem& system, const s
   std::vector<std::string> names;
   for (VarId v : observable) names.push_back(system.variables[v].name);
   for (const RecordingColumn& column : rec.columns) {
-    const SourceLoc where{rec.file, rec.header_line, column.header_column};
+    const auto mapped = rec.mapped_from.find(column.name);
+    const SourceLoc where = mapped == rec.mapped_from.end() ? SourceLoc{rec.file, rec.header_line, column.header_column}
+                                                             : mapped->second.map_entry;
+    const std::string label = column_label(rec, column);
     const VarId v = system.find(column.name);
     if (v == kNoVar || std::find(observable.begin(), observable.end(), v) == observable.end()) {
       const std::vector<std::string> close = close_names(column.name, names);
-      throw InputError("column '" + column.name + "' names no variable of the model" +
+      throw InputError(label + " names no variable of the model" +
                            (close.empty() ? std::string() : "; close names: " + name_list(close)),
                        where);
     }
@@ -163,9 +211,8 @@ void check_against_model(const Recording& rec, const FlatSystem& system, const s
     if (declared.empty() || column.unit_text.empty()) continue;  // no unit to compare, or SI as written
     const Dimension want = parse_unit(declared).dim;
     if (!(column.unit.dim == want))
-      throw InputError("column '" + column.name + "': unit '" + column.unit_text + "' (" +
-                           column.unit.dim.to_string() + ") does not fit the variable's unit " + declared + " (" +
-                           want.to_string() + ")",
+      throw InputError(label + ": unit '" + column.unit_text + "' (" + column.unit.dim.to_string() +
+                           ") does not fit the variable's unit " + declared + " (" + want.to_string() + ")",
                        where);
   }
 }

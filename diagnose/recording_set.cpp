@@ -1,10 +1,12 @@
 #include "diagnose/recording_set.hpp"
 
 #include "diagnose/generated_value.hpp"
+#include "diagnose/log_import.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <thread>
 
 namespace lever::diagnose {
@@ -27,10 +29,11 @@ std::vector<double> Residuals::rss_by_recording(int recordings) const {
   return s;
 }
 
-RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string>& paths)
+RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string>& paths, const std::string& map_path)
     : model_path_(std::move(model_path)), threads_(std::max(1u, std::thread::hardware_concurrency())) {
+  const std::optional<LogMap> map = map_path.empty() ? std::nullopt : std::optional<LogMap>(read_log_map(map_path));
   for (const std::string& p : paths) {
-    recordings_.push_back(read_recording(p));
+    recordings_.push_back(map ? read_mapped_recording(p, *map) : read_recording(p));
     starts_.push_back(soc_start_from_voltage(model_path_, recordings_.back()));
   }
 }

@@ -26,8 +26,9 @@ struct Residuals {
 
 class RecordingSet {
  public:
-  // Reads the recordings and infers what they say of their own start (an unmeasured SOC).
-  RecordingSet(std::string model_path, const std::vector<std::string>& paths);
+  // Reads the recordings (through the column map `map_path` when given: foreign logs, log_map.hpp)
+  // and infers what they say of their own start (an unmeasured SOC).
+  RecordingSet(std::string model_path, const std::vector<std::string>& paths, const std::string& map_path = "");
 
   const std::string& model_path() const { return model_path_; }
   const std::vector<Recording>& recordings() const { return recordings_; }

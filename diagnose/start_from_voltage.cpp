@@ -28,6 +28,7 @@ Recording first_seconds(const Recording& r) {
   n = std::max<std::size_t>(n, 2);
   out.time.resize(n);
   for (RecordingColumn& c : out.columns) c.values.resize(n);
+  for (RecordingColumn& c : out.context) c.values.resize(n);
   return out;
 }
 

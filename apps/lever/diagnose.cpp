@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "diagnose/diagnosis.hpp"
 #include "diagnose/diagnosis_json.hpp"
+#include "diagnose/log_import.hpp"
 
 namespace lever::cli {
 namespace {
@@ -20,6 +21,7 @@ namespace {
 struct DiagnoseArgs {
   std::string model;
   std::vector<std::string> recordings, holdouts;
+  std::string map;
   std::string report;
   unsigned seed = 1;
 };
@@ -135,10 +137,19 @@ std::function<int()> add_diagnose(CLI::App& app) {
   cmd->add_option("--recording", args->recordings, "recording CSV to fit on: time, then model variables (repeatable)")
       ->required();
   cmd->add_option("--holdout", args->holdouts, "recording CSV never fitted on; carries the before/after figures (repeatable)");
+  cmd->add_option("--map", args->map,
+                  "column map (.toml) reading every recording and holdout as a foreign log: which log column is "
+                  "which model variable, in which unit (docs/diagnose.md)");
   cmd->add_option("--report", args->report, "directory for diagnosis.json, model_revised.toml and report.html");
   cmd->add_option("--seed", args->seed, "seed of the fits' extra starting points (default 1)");
   return [args]() {
-    diagnose::DiagnoseRequest request{args->model, args->recordings, args->holdouts, args->seed, progress_bar()};
+    diagnose::DiagnoseRequest request{args->model, args->recordings, args->holdouts, args->seed, progress_bar(),
+                                      args->map};
+    if (!args->map.empty()) {
+      std::vector<std::string> logs = args->recordings;
+      logs.insert(logs.end(), args->holdouts.begin(), args->holdouts.end());
+      std::cerr << diagnose::unmapped_columns_note(logs, diagnose::read_log_map(args->map));
+    }
     const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
     if (request.progress) std::fprintf(stderr, "\r%*s\r", 100, "");
     for (std::size_t r = 0; r < d.baselines.size(); ++r) {

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "apps/lever/commands.hpp"
 #include "apps/lever/plot_data.hpp"
@@ -10,6 +11,8 @@
 #include "core/atomic_file.hpp"
 #include "core/drive_cycle.hpp"
 #include "core/model.hpp"
+#include "diagnose/drive_from_recording.hpp"
+#include "diagnose/log_import.hpp"
 #include "solvers/simulator.hpp"
 
 namespace lever::cli {
@@ -24,6 +27,7 @@ struct SimulateArgs {
   std::string linear_solver = "auto";
   bool stats = false;
   std::string cycle;
+  std::string map;
   std::string summary_json;
   std::string plot;
 };
@@ -69,6 +73,38 @@ std::vector<std::vector<double>> summary_samples(const Results& r, const std::ve
   return samples;
 }
 
+// --cycle LOG --map MAP: the log read through the map drives the netlist's DriveCycle from the
+// column the map names its output (cycle.v_target), the way lever diagnose drives it from a recording.
+class LogCycle {
+ public:
+  LogCycle(const std::string& log, const std::string& map_path) {
+    const diagnose::LogMap map = diagnose::read_log_map(map_path);
+    std::cerr << diagnose::unmapped_columns_note({log}, map);
+    map_file_ = map.file;
+    recording_ = diagnose::read_mapped_recording(log, map);
+    drive_ = std::make_unique<diagnose::RecordingDrive>(recording_);
+  }
+
+  void apply(Netlist& netlist, const Library& library) {
+    drive_->drive_inputs(netlist, library);
+    if (drive_->driven().empty())
+      throw InputError("--map: the map names no output of the netlist's DriveCycle; map one, e.g. "
+                       "\"cycle.v_target\" = { column = \"Velocity [km/h]\" }",
+                       SourceLoc{map_file_, 0, 0});
+    drive_->stop_at_end(netlist);
+  }
+
+  // Every mapped column must name a variable of the model, in a unit of its dimension.
+  void check(const Model& model) const {
+    diagnose::check_against_model(recording_, model.system, model.observable_variables());
+  }
+
+ private:
+  std::string map_file_;
+  diagnose::Recording recording_;
+  std::unique_ptr<diagnose::RecordingDrive> drive_;  // refers to recording_; removes its tables
+};
+
 }  // namespace
 
 std::function<int()> add_simulate(CLI::App& app) {
@@ -87,15 +123,25 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("--cycle", args->cycle,
                   "drive cycle for the netlist's DriveCycle: udds, hwfet, us06 (cycles/NAME.csv beside the netlist) "
                   "or a CSV file; the stop time becomes the cycle's end unless --stop-time is given");
+  cmd->add_option("--map", args->map,
+                  "column map (.toml) reading the --cycle file as a foreign log: the column it maps to the "
+                  "DriveCycle's output (cycle.v_target) drives the model, in its unit (docs/diagnose.md)");
   cmd->add_option("--summary-json", args->summary_json, "write the netlist's [summary] values to this JSON file");
   cmd->add_option("--plot", args->plot, "draw the netlist's [plots] into this file: .html (with the summary) or .svg");
   return [args]() {
     const auto start = std::chrono::steady_clock::now();
     NetlistEdit edit;
-    if (!args->cycle.empty())
+    std::unique_ptr<LogCycle> log_cycle;
+    if (!args->map.empty()) {
+      if (args->cycle.empty()) throw InputError("--map needs --cycle LOG: the log whose mapped columns drive the model");
+      log_cycle = std::make_unique<LogCycle>(args->cycle, args->map);
+      edit = [&log_cycle](Netlist& net, const Library& library) { log_cycle->apply(net, library); };
+    } else if (!args->cycle.empty()) {
       edit = [cycle = args->cycle](Netlist& net, const Library& library) { use_drive_cycle(net, library, cycle); };
+    }
     if (!args->plot.empty()) check_plot_path(args->plot);
     auto model = load_model(args->model, args->sets, edit);
+    if (log_cycle) log_cycle->check(*model);
     // Resolved before the run, so a misspelt plot fails in a second, not after the cycle.
     std::vector<BoundPlot> plots;
     if (!args->plot.empty()) {
