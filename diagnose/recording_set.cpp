@@ -34,6 +34,10 @@ RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string
   const std::optional<LogMap> map = map_path.empty() ? std::nullopt : std::optional<LogMap>(read_log_map(map_path));
   for (const std::string& p : paths) {
     recordings_.push_back(map ? read_mapped_recording(p, *map) : read_recording(p));
+    // Before anything reads the recording: a defect's samples are missing for the start inferred
+    // here, every fit and every figure.
+    defects_.push_back(find_defects(recordings_.back()));
+    exclude_defects(recordings_.back(), defects_.back());
     starts_.push_back(soc_start_from_voltage(model_path_, recordings_.back()));
   }
 }

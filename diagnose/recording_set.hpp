@@ -8,6 +8,7 @@
 
 #include "core/model.hpp"
 #include "diagnose/recording.hpp"
+#include "diagnose/recording_defects.hpp"
 #include "diagnose/simulated_recording.hpp"
 #include "diagnose/start_from_voltage.hpp"
 
@@ -26,8 +27,9 @@ struct Residuals {
 
 class RecordingSet {
  public:
-  // Reads the recordings (through the column map `map_path` when given: foreign logs, log_map.hpp)
-  // and infers what they say of their own start (an unmeasured SOC).
+  // Reads the recordings (through the column map `map_path` when given: foreign logs, log_map.hpp),
+  // finds each one's recording defects and sets their samples missing (recording_defects.hpp), and
+  // infers what they say of their own start (an unmeasured SOC).
   RecordingSet(std::string model_path, const std::vector<std::string>& paths, const std::string& map_path = "");
 
   const std::string& model_path() const { return model_path_; }
@@ -38,11 +40,14 @@ class RecordingSet {
   int evaluations() const { return evaluations_; }
   // Starts inferred from each recording itself (soc_start_from_voltage), applied to every simulation.
   const std::vector<std::vector<StartOverride>>& inferred_starts() const { return starts_; }
+  // The defects found in recording `recording` (an index into recordings()) and excluded from it.
+  const std::vector<RecordingDefect>& defects(std::size_t recording) const { return defects_.at(recording); }
 
  private:
   std::string model_path_;
   std::vector<Recording> recordings_;
   std::vector<std::vector<StartOverride>> starts_;
+  std::vector<std::vector<RecordingDefect>> defects_;  // per recording
   mutable int evaluations_ = 0;
   unsigned threads_ = 1;
 };
