@@ -1,5 +1,6 @@
 #include "diagnose/candidates.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,6 +16,7 @@ constexpr double kEnergyShareFloor = 1.0;
 constexpr double kResistanceTolerance = 0.10;
 constexpr double kGradeFloor = 0.002;          // 0.2 %: ~35 N on the Volt, a quarter of its rolling resistance
 constexpr double kOffsetFloorOfRange = 0.002;  // 0.2 % of a channel's range
+constexpr double kProfileShareFloor = 0.2;     // a grade profile matters once a fifth of it is taken
 constexpr double kGasConstant = 8.314462618;
 
 std::string percent_text(double fraction) {
@@ -148,6 +150,7 @@ void add_battery_effects(const Model& model, const InstanceDecl& battery, const 
                     {"T_on", "K", 308.15, 233.15, 353.15, 0.25},
                     {"T_off", "K", 303.15, 233.15, 353.15, 0.25}};
     c.switching_thresholds = true;
+    c.conditional = true;
     set_priors(c, {3000.0});
     c.edit = [b](const std::vector<double>& v) {
       EffectEdit e;
@@ -278,6 +281,68 @@ void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
   out.push_back(std::move(c));
 }
 
+bool has_context(const std::vector<std::string>& context, const std::string& name) {
+  return std::find(context.begin(), context.end(), name) != context.end();
+}
+
+// The grade of the recorded elevation in place of the Constant that drives the body's grade: one
+// parameter, the share of the recorded profile the road had (1: all of it).
+void add_grade_profile(const Model& model, const InstanceDecl& body, std::vector<Candidate>& out) {
+  const std::string v = body.name;
+  const InstanceDecl* source = driver_of(model, v + ".grade");
+  if (!source || source->type != "Constant") return;
+  Candidate c;
+  c.effect = "grade_profile";
+  c.component = v;
+  c.where = "the grade of the recorded elevation under " + v + " (in place of " + source->name + ")";
+  c.parameters = {{"scale", "", 0.0, 0.0, 1.5, 0.25}};
+  set_priors(c, {1.0});
+  c.conditional = true;  // a flat held-out road neither confirms nor refutes it
+  const std::string replaced = source->name;
+  c.edit = [v, replaced](const std::vector<double>& x) {
+    EffectEdit e;
+    e.removed.push_back(replaced);
+    AddedInstance grade{"fitted_grade_profile", "ElevationGrade", {{"scale", x[0]}},
+                        "lever diagnose: grade_profile, from the recording's elevation, in place of " + replaced,
+                        {{"channel", kElevationChannel}}};
+    e.added.push_back(grade);
+    e.nets.push_back({"fitted_grade_profile", {"fitted_grade_profile.y", v + ".grade"}});
+    e.nets.push_back({"fitted_grade_profile_v", {v + ".speed", "fitted_grade_profile.v"}});
+    return e;
+  };
+  c.immaterial = [](const std::vector<double>& x, const EffectSize&) -> std::string {
+    if (x[0] >= kProfileShareFloor) return "";
+    return "takes " + percent_text(x[0]) + " of the recorded elevation, under " + percent_text(kProfileShareFloor);
+  };
+  out.push_back(std::move(c));
+}
+
+// A load set by the recorded ambient temperature (cabin heating below the set point, air
+// conditioning above), across the pack's terminals.
+void add_ambient_load(const InstanceDecl& battery, std::vector<Candidate>& out) {
+  const std::string b = battery.name;
+  Candidate c;
+  c.effect = "ambient_load";
+  c.component = b;
+  c.where = "across " + b + "'s terminals, set by the recorded ambient temperature";
+  c.parameters = {{"G_heat", "W/K", 0.0, 0.0, 400.0, 20.0}, {"G_cool", "W/K", 0.0, 0.0, 400.0, 20.0}};
+  set_priors(c, {150.0, 150.0});
+  c.conditional = true;
+  c.edit = [b](const std::vector<double>& x) {
+    EffectEdit e;
+    e.added.push_back({"fitted_ambient_T", "RecordedSignal", {}, "lever diagnose: ambient_load, the recording's ambient temperature",
+                       {{"channel", kAmbientChannel}}});
+    e.added.push_back({"fitted_ambient_load", "AmbientLoad", {{"G_heat", x[0]}, {"G_cool", x[1]}},
+                       "lever diagnose: ambient_load on " + b + "'s bus"});
+    e.nets.push_back({"fitted_ambient_load_p", {b + ".p", "fitted_ambient_load.p"}});
+    e.nets.push_back({"fitted_ambient_load_n", {b + ".n", "fitted_ambient_load.n"}});
+    e.nets.push_back({"fitted_ambient_T", {"fitted_ambient_T.y", "fitted_ambient_load.T"}});
+    return e;
+  };
+  c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
+  out.push_back(std::move(c));
+}
+
 }  // namespace
 
 double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter) {
@@ -295,7 +360,8 @@ double instance_parameter(const Model& model, const std::string& instance, const
   throw InputError("no instance '" + instance + "' in the model");
 }
 
-std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels) {
+std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
+                                         const std::vector<std::string>& context) {
   std::vector<Candidate> out;
   for (const InstanceDecl& i : model.netlist.components)
     if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, i.name, out);
@@ -303,6 +369,8 @@ std::vector<Candidate> candidate_library(const Model& model, const std::vector<C
     const ComponentType& type = type_of(model, i);
     if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
     if (i.type == "VehicleBody") add_body_effects(model, i, out);
+    if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, out);
+    if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);
   }
   for (const ChannelRange& c : offset_channels) add_offset(c, out);

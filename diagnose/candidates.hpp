@@ -45,6 +45,7 @@ struct Candidate {
   std::function<std::string(const std::vector<double>&, const EffectSize&)> immaterial;
   bool first_required = false;        // every fitted subset keeps parameter 0 (the effect's own)
   bool switching_thresholds = false;  // parameters 1 and 2 are thresholds found on a grid (thermostatic_load)
+  bool conditional = false;           // acts only in some conditions (a temperature): may be inactive held out
   std::string where;                  // plain words: where it goes ("on mgb's shaft")
 };
 
@@ -54,12 +55,19 @@ struct ChannelRange {
   double noise = 0.0;  // its noise sigma (SI), the sensor's own scatter
 };
 
+// The context channels (recorded signals no model variable names, log_map.hpp) the library reads.
+inline const std::string kElevationChannel = "elevation";  // [m]
+inline const std::string kAmbientChannel = "T_ambient";    // [K]
+
 // Every candidate the netlist's structure allows, from the instances' types: a drag on each
 // MotorGenerator's shaft; loads across each BatteryPack's terminals (thermostatic on its
 // temperature output), its resistance and capacity; VehicleBody's mass, road load and grade (when
 // a Constant drives its grade); RegenLimit's cap; an offset on each measured channel that does not
-// start the model (start_from_recording).
-std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels);
+// start the model (start_from_recording). With the context channels every fitting recording has:
+// the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
+// temperature (ambient_load).
+std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
+                                         const std::vector<std::string>& context = {});
 
 // A top-level instance's parameter value in SI, as the netlist sets it.
 double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter);

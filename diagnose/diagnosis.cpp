@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 
 #include "core/error.hpp"
 #include "diagnose/candidates.hpp"
@@ -12,6 +14,7 @@
 #include "diagnose/effect_fit.hpp"
 #include "diagnose/evidence.hpp"
 #include "diagnose/gates.hpp"
+#include "diagnose/joint_candidate.hpp"
 #include "diagnose/mismatch_component.hpp"
 #include "diagnose/recording_set.hpp"
 #include "diagnose/signal_error.hpp"
@@ -21,6 +24,7 @@ namespace lever::diagnose {
 namespace {
 
 constexpr double kThresholdResolution = 0.25;  // [K] the grid switching_thresholds starts from
+constexpr int kMaxEffects = 4;                 // rounds of diagnose-insert-diagnose
 
 std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) {
   std::vector<FittedParameter> out;
@@ -29,21 +33,71 @@ std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) 
   return out;
 }
 
-}  // namespace
+// Context channels every fitting recording has.
+std::vector<std::string> shared_context(const RecordingSet& fitting) {
+  std::vector<std::string> names;
+  for (const RecordingColumn& c : fitting.recordings().front().context) {
+    bool everywhere = true;
+    for (const Recording& r : fitting.recordings()) everywhere = everywhere && r.find_context(c.name);
+    if (everywhere) names.push_back(c.name);
+  }
+  return names;
+}
 
-Diagnosis run_diagnosis(const DiagnoseRequest& request) {
-  const auto started = std::chrono::steady_clock::now();
+// The energy an inserted effect draws or dissipates over each recording: the integral of the
+// power its own instances draw (P_elec, P_loss), else the battery energy it changes.
+std::map<std::string, double> effect_energy(const EffectEdit& own, const std::vector<SimulatedRecording>& with,
+                                            const std::vector<SimulatedRecording>& without) {
+  std::map<std::string, double> out;
+  for (std::size_t r = 0; r < with.size(); ++r) {
+    const SimulatedRecording& run = with[r];
+    const std::vector<double>& t = run.recording.time;
+    const auto integral = [&](const std::vector<double>& p) {
+      double e = 0.0;
+      for (std::size_t k = 1; k < t.size(); ++k) e += 0.5 * (p[k] + p[k - 1]) * (t[k] - t[k - 1]);
+      return e;
+    };
+    std::optional<double> drawn;
+    for (const AddedInstance& a : own.added)
+      for (const char* power : {".P_elec", ".P_loss"})
+        if (auto p = run.context.find(a.name + power); p != run.context.end()) {
+          drawn = drawn.value_or(0.0) + integral(p->second);
+          break;
+        }
+    if (!drawn && r < without.size()) {
+      const auto p_with = run.context.find(run.roles.battery_P());
+      const auto p_without = without[r].context.find(without[r].roles.battery_P());
+      if (p_with != run.context.end() && p_without != without[r].context.end())
+        drawn = integral(p_with->second) - integral(p_without->second);
+    }
+    out[std::filesystem::path(run.path).filename().string()] = drawn.value_or(NAN);
+  }
+  return out;
+}
+
+// What a round's winner leaves for the next: itself as fitted, and the earlier effects refitted with it.
+struct RoundWinner {
+  std::optional<FittedEffect> effect;
+  std::vector<std::vector<double>> earlier_values;
+  std::vector<std::vector<FittedParameter>> earlier_parameters;
+  std::vector<std::map<std::string, double>> earlier_energy;  // where their own instances draw it
+};
+
+// One round of the diagnosis: the recordings against the model with the effects found in earlier
+// rounds already in it, every candidate not among them tried (jointly with them, joint_candidate.hpp).
+Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fitting, const RecordingSet& holdout,
+                         const std::vector<FittedEffect>& earlier, RoundWinner* winner) {
   Diagnosis d;
-  const RecordingSet fitting(request.model, request.recordings, request.map);
-  const RecordingSet holdout(request.model, request.holdouts, request.map);
+  const EffectEdit inserted = inserted_edit(earlier);
+  const NetlistEdit with_inserted = [&inserted](Netlist& n, const Library&) { apply_effect(inserted, n); };
   int done = 0, total = 0;
   auto tick = [&](const std::string& what) {
     ++done;
     if (request.progress) request.progress(done, std::max(total, done), what);
   };
 
-  const std::vector<SimulatedRecording> base_runs = fitting.simulate();
-  const std::vector<SimulatedRecording> hold_runs = holdout.simulate();
+  const std::vector<SimulatedRecording> base_runs = fitting.simulate(with_inserted);
+  const std::vector<SimulatedRecording> hold_runs = holdout.simulate(with_inserted);
   for (const SimulatedRecording& run : base_runs) {
     d.baselines.push_back(run_baseline(run));
     for (const StartOverride& s : fitting.inferred_starts()[d.baselines.size() - 1]) {
@@ -59,6 +113,16 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     d.mismatches.back().component = a.component;
     if (!a.evidence.empty()) d.mismatches.back().evidence.push_back(a.evidence);
   }
+  // With the effects found so far in, a model that no longer disagrees anywhere is done: another
+  // round would only fit noise (and cost a full search).
+  const bool any_flagged = std::any_of(d.mismatches.begin(), d.mismatches.end(), [](const Mismatch& m) {
+    return std::any_of(m.signals.begin(), m.signals.end(), [](const SignalMismatch& s) { return !s.windows.empty(); });
+  });
+  if (!earlier.empty() && !any_flagged) {
+    d.verdict.effect = "none";
+    d.verdict.explanation = verdict_without_effect(false, {});
+    return d;
+  }
   const ChannelSigma sigma = channel_sigma(base_runs, d.mismatches);
   const Residuals baseline = weighted_residuals(base_runs, sigma);
   const Residuals hold_baseline = weighted_residuals(hold_runs, sigma);
@@ -70,7 +134,18 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
       for (double x : T->second) size.coldest_temperature = std::min(size.coldest_temperature, x),
                                  size.warmest_temperature = std::max(size.warmest_temperature, x);
 
-  std::vector<Candidate> library = candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches));
+  std::vector<Candidate> library =
+      candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting));
+  // an effect found before is in the model now; the others are fitted together with them
+  library.erase(std::remove_if(library.begin(), library.end(),
+                               [&](const Candidate& c) {
+                                 return std::any_of(earlier.begin(), earlier.end(), [&](const FittedEffect& f) {
+                                   return f.candidate.effect == c.effect && f.candidate.component == c.component;
+                                 });
+                               }),
+                library.end());
+  const std::vector<Candidate> templates = library;
+  for (Candidate& c : library) c = refitting_earlier(c, earlier);
   for (const Candidate& c : library)
     if (c.edit) total += static_cast<int>(c.parameters.size()) + 3;
   const FitSetup setup{fitting, sigma, base_runs, baseline, tick};
@@ -184,7 +259,11 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     const Residuals after = weighted_residuals(s.hold_runs, sigma, c.channel, offset);
     r.holdout_gain_pct = 100.0 * (1.0 - after.rss() / std::max(hold_baseline.rss(), 1e-300));
     const HoldoutFigures before_f = figures(hold_runs), after_f = figures(s.hold_runs, c.channel, offset);
-    r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, &r.passed);
+    const double hold_energy = simulated_battery_energy(hold_runs);
+    const double inactive_share = c.conditional && hold_energy != 0.0
+                                      ? 100.0 * (simulated_battery_energy(s.hold_runs) - hold_energy) / std::abs(hold_energy)
+                                      : NAN;
+    r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, inactive_share, &r.passed);
   }
   std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) {
     if (a.result.passed != b.result.passed) return a.result.passed;
@@ -221,10 +300,30 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     d.holdout_after = d.holdout_before;
   } else {
     const Scored& w = scored.front();
+    const Candidate& own = *std::find_if(templates.begin(), templates.end(), [&](const Candidate& c) {
+      return c.effect == w.candidate.effect && c.component == w.candidate.component && c.channel == w.candidate.channel;
+    });
     d.verdict.effect = w.result.effect;
     d.verdict.component = w.result.component;
     d.verdict.channel = w.result.channel;
-    d.verdict.parameters = w.result.parameters;
+    d.verdict.parameters.assign(w.result.parameters.begin(), w.result.parameters.begin() + static_cast<std::ptrdiff_t>(own.parameters.size()));
+    winner->effect = FittedEffect{own, std::vector<double>(w.fit.values.begin(), w.fit.values.begin() + static_cast<std::ptrdiff_t>(own.parameters.size()))};
+    std::size_t at = own.parameters.size();
+    for (std::size_t k = 0; k < earlier.size(); ++k) {
+      winner->earlier_values.push_back(earlier_values(own, earlier, k, w.fit.values));
+      const std::size_t n = earlier[k].candidate.parameters.size();
+      winner->earlier_parameters.emplace_back(w.result.parameters.begin() + static_cast<std::ptrdiff_t>(at),
+                                              w.result.parameters.begin() + static_cast<std::ptrdiff_t>(at + n));
+      at += n;
+      if (!earlier[k].candidate.edit) {
+        winner->earlier_energy.emplace_back();
+        continue;
+      }
+      const EffectEdit refit = earlier[k].candidate.edit(winner->earlier_values.back());
+      std::map<std::string, double> energy = effect_energy(refit, w.fit.runs, {});
+      for (const auto& [file, e] : effect_energy(refit, w.hold_runs, {})) energy[file] = e;
+      winner->earlier_energy.push_back(energy);
+    }
     const double best = std::min(score(w), scored.size() > 1 ? score(scored[1]) : score(w));
     for (std::size_t k = 1; k < scored.size(); ++k)
       if (scored[k].result.passed && score(scored[k]) - best < kGateSettings.indistinguishable_bic)
@@ -236,9 +335,61 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     for (std::size_t r = 0; r < base_runs.size(); ++r) set_after(d.traces[r], w.fit.runs[r], w.result.channel, offset);
     for (std::size_t r = 0; r < w.hold_runs.size(); ++r)
       set_after(d.traces[base_runs.size() + r], w.hold_runs[r], w.result.channel, offset);
-    if (w.candidate.edit) d.revised_edit = w.candidate.edit(w.fit.values);
+    d.revised_edit = w.candidate.edit ? w.candidate.edit(w.fit.values) : inserted;
     d.revised_where = w.candidate.where;
+    FoundEffect f{d.verdict, w.result, d.holdout_before, d.holdout_after, {}, ""};
+    if (w.candidate.edit) {
+      EffectEdit own;  // what this round added, without the earlier effects
+      const EffectEdit all = w.candidate.edit(w.fit.values);
+      own.added.assign(all.added.begin() + static_cast<std::ptrdiff_t>(inserted.added.size()), all.added.end());
+      f.energy_J = effect_energy(own, w.fit.runs, base_runs);
+      for (const auto& [file, e] : effect_energy(own, w.hold_runs, hold_runs)) f.energy_J[file] = e;
+    }
+    f.where = w.candidate.where;
+    d.found.push_back(std::move(f));
   }
+  return d;
+}
+
+}  // namespace
+
+Diagnosis run_diagnosis(const DiagnoseRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  const RecordingSet fitting(request.model, request.recordings, request.map);
+  const RecordingSet holdout(request.model, request.holdouts, request.map);
+  // The first round is the diagnosis of the model as written; each effect it names is inserted
+  // and the recordings diagnosed again, until no candidate passes the gates.
+  RoundWinner first;
+  Diagnosis d = diagnose_round(request, fitting, holdout, {}, &first);
+  d.remaining = d.verdict;
+  d.remaining_candidates = d.candidates;
+  std::vector<FittedEffect> effects;
+  if (first.effect) effects.push_back(*first.effect);
+  // A sensor offset ends the search: it corrects a measurement, and the model was right.
+  while (!d.found.empty() && d.found.back().evidence.channel.empty() && static_cast<int>(d.found.size()) < kMaxEffects) {
+    RoundWinner winner;
+    Diagnosis next = diagnose_round(request, fitting, holdout, effects, &winner);
+    d.remaining = next.verdict;
+    d.remaining_candidates = next.candidates;
+    if (next.found.empty()) break;
+    // the earlier effects as refitted together with this one
+    for (std::size_t k = 0; k < effects.size(); ++k) {
+      effects[k].values = winner.earlier_values[k];
+      d.found[k].verdict.parameters = winner.earlier_parameters[k];
+      if (k < winner.earlier_energy.size())
+        for (const auto& [file, e] : winner.earlier_energy[k])
+          if (!std::isnan(e)) d.found[k].energy_J[file] = e;
+    }
+    effects.push_back(*winner.effect);
+    d.found.push_back(next.found.front());
+    d.revised_edit = next.revised_edit;
+    d.revised_where += "; " + next.revised_where;
+    d.holdout_after = next.holdout_after;
+    for (std::size_t r = 0; r < d.traces.size() && r < next.traces.size(); ++r) d.traces[r].after = next.traces[r].after;
+  }
+  if (!d.found.empty()) d.verdict.parameters = d.found.front().verdict.parameters;  // as refitted
+  for (const RecordingSet* set : {&fitting, &holdout})
+    for (std::size_t k = 0; k < set->recordings().size(); ++k) d.defects.emplace_back(set->recordings()[k].file, set->defects(k));
   d.evaluations = fitting.evaluations() + holdout.evaluations();
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return d;

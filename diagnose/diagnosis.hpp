@@ -11,6 +11,7 @@
 #include "diagnose/baseline.hpp"
 #include "diagnose/effect_edit.hpp"
 #include "diagnose/mismatch_region.hpp"
+#include "diagnose/recording_defects.hpp"
 
 namespace lever::diagnose {
 
@@ -75,14 +76,28 @@ struct Verdict {
   std::string explanation;                     // plain words
 };
 
+// One effect found, in the order found: each later one was fitted with the earlier ones in the model.
+struct FoundEffect {
+  Verdict verdict;
+  CandidateResult evidence;                      // its figures in its round (delta BIC, held-out gain, ...)
+  HoldoutFigures holdout_before, holdout_after;  // held out, without and with it (earlier effects in both)
+  std::map<std::string, double> energy_J;        // per recording file name: what it draws or dissipates [J]
+  std::string where;                             // plain words
+};
+
 struct Diagnosis {
+  // Recording defects found and excluded (recording_defects.hpp), per recording file, fitting then held out.
+  std::vector<std::pair<std::string, std::vector<RecordingDefect>>> defects;
   std::vector<Baseline> baselines;       // fitting recordings
   std::vector<Mismatch> mismatches;      // fitting recordings
   std::vector<CandidateResult> candidates;  // best first
-  Verdict verdict;
-  HoldoutFigures holdout_before, holdout_after;
+  Verdict verdict;                       // the first effect found (or none, unexplained)
+  std::vector<FoundEffect> found;        // every effect found, in order (the first is `verdict`)
+  Verdict remaining;                     // what the last round said once the found effects were in
+  std::vector<CandidateResult> remaining_candidates;  // and its candidates, best first
+  HoldoutFigures holdout_before, holdout_after;  // the model as written; with every found effect
   std::vector<RecordingTraces> traces;   // fitting recordings, then held-out ones
-  // What the verdict adds to the netlist (DIR/model_revised.toml renders it with
+  // What the found effects add to the netlist (DIR/model_revised.toml renders it with
   // effect_variant_text); empty for none, unexplained and a sensor offset (the model was right).
   EffectEdit revised_edit;
   std::string revised_where;             // plain words: where the effect went

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 namespace lever::diagnose {
 namespace {
@@ -119,14 +120,45 @@ std::string verdict_json(const Verdict& v) {
          json_list(v.indistinguishable, json_string) + ", \"explanation\": " + json_string(v.explanation) + "}";
 }
 
+std::string energy_json(const std::map<std::string, double>& energy) {
+  std::string out = "{";
+  std::size_t k = 0;
+  for (const auto& [file, joules] : energy) out += (k++ ? ", " : "") + json_string(file) + ": " + json_number(joules);
+  return out + "}";
+}
+
+// An entry of `verdicts`: the verdict, its evidence in its round and its own held-out figures.
+std::string found_json(const FoundEffect& f) {
+  std::string v = verdict_json(f.verdict);
+  v.pop_back();
+  return v + ", \"evidence\": " + candidate_json(f.evidence) + ",\n     \"holdout\": {\"before\": " +
+         figures_json(f.holdout_before) + ", \"after\": " + figures_json(f.holdout_after) +
+         "},\n     \"energy_J\": " + energy_json(f.energy_J) + "}";
+}
+
+std::string defect_json(const RecordingDefect& x) {
+  return "{\"channel\": " + (x.channel.empty() ? std::string("null") : json_string(x.channel)) + ", \"kind\": " +
+         json_string(x.kind) + ", \"t_start\": " + json_number(x.t_start) + ", \"t_end\": " + json_number(x.t_end) +
+         ", \"samples\": " + std::to_string(x.samples) + ", \"detail\": " + json_string(x.detail) + "}";
+}
+
 }  // namespace
 
 std::string diagnosis_json(const Diagnosis& d, const std::string& revised_model_path) {
   std::string out = diagnosis_json(d.baselines, d.mismatches);
   out.erase(out.find_last_of('}'));  // reopen the object
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  out += ",\n  \"defects\": {";
+  for (std::size_t k = 0; k < d.defects.size(); ++k)
+    out += (k ? ", " : "") + json_string(file_name(d.defects[k].first)) + ": " + json_list(d.defects[k].second, defect_json);
+  out += "}";
   out += ",\n  \"candidates\": " + json_list(d.candidates, candidate_json, ",\n    ");
   out += ",\n  \"verdict\": " + verdict_json(d.verdict);
+  out += ",\n  \"verdicts\": " + json_list(d.found, found_json, ",\n    ");
+  out += ",\n  \"energy_J\": " + (d.found.empty() ? std::string("{}") : energy_json(d.found.front().energy_J));
+  std::string remaining = verdict_json(d.remaining);
+  remaining.pop_back();
+  out += ",\n  \"remaining\": " + remaining + ", \"candidates\": " + json_list(d.remaining_candidates, candidate_json, ",\n    ") + "}";
   out += ",\n  \"holdout\": {\"before\": " + figures_json(d.holdout_before) + ",\n              \"after\": " +
          figures_json(d.holdout_after) + "}";
   out += ",\n  \"revised_model\": " + (revised_model_path.empty() ? std::string("null") : json_string(revised_model_path));

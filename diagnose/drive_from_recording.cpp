@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <variant>
 
 #include "core/error.hpp"
 #include "diagnose/generated_value.hpp"
@@ -63,6 +64,35 @@ void RecordingDrive::drive_inputs(Netlist& netlist, const Library& library) {
       instance.parameters["speed_column"] = generated_value("value", where);
       driven_.insert(name);
     }
+  }
+}
+
+namespace {
+
+// The text a parameter has on this instance: its own, else the type's default ("" if neither).
+std::string text_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
+  if (auto it = instance.parameters.find(name); it != instance.parameters.end())
+    if (const auto* text = std::get_if<std::string>(&it->second.value)) return *text;
+  if (const ParameterDecl* p = type.find_parameter(name); p && p->default_value)
+    if (const auto* text = std::get_if<std::string>(&p->default_value->value)) return *text;
+  return "";
+}
+
+}  // namespace
+
+void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
+  for (InstanceDecl& instance : netlist.components) {
+    const ComponentType* type = library.find(instance.type);
+    if (!type || !type->find_parameter("channel") || !type->find_parameter("file")) continue;
+    const std::string channel = text_parameter(instance, *type, "channel");
+    const RecordingColumn* column = recording_.find_context(channel);
+    if (!column) continue;
+    const std::string path = temporary_table_path(instance.name);
+    files_.push_back(path);
+    write_table(path, recording_.time, column->values);
+    const std::string where = recording_.file + " context channel " + channel;
+    instance.parameters["file"] = generated_value(std::filesystem::absolute(path).string(), where);
+    if (type->find_parameter("bound")) instance.parameters["bound"] = generated_value(1.0, where);
   }
 }
 

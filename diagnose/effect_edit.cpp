@@ -22,6 +22,13 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 }  // namespace
 
+void append_effect(EffectEdit& into, const EffectEdit& more) {
+  into.removed.insert(into.removed.end(), more.removed.begin(), more.removed.end());
+  into.added.insert(into.added.end(), more.added.begin(), more.added.end());
+  into.nets.insert(into.nets.end(), more.nets.begin(), more.nets.end());
+  into.changed.insert(into.changed.end(), more.changed.begin(), more.changed.end());
+}
+
 void apply_effect(const EffectEdit& edit, Netlist& netlist) {
   auto removed = [&](const std::string& end) {
     const std::string instance = end.substr(0, end.find('.'));
@@ -50,6 +57,7 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist) {
     instance.type = a.type;
     instance.type_where = instance.where = where;
     for (const auto& [name, value] : a.parameters) instance.parameters[name] = generated_value(value, "lever diagnose");
+    for (const auto& [name, text] : a.texts) instance.parameters[name] = generated_value(text, "lever diagnose");
     netlist.components.push_back(std::move(instance));
   }
   for (const AddedNet& n : edit.nets) {
@@ -88,6 +96,7 @@ std::string effect_variant_text(const EffectEdit& edit, const std::string& base_
     if (!a.comment.empty()) out << "# " << a.comment << "\n";
     out << "[components." << a.name << "]\ntype = " << quoted(a.type) << "\n";
     for (const auto& [name, value] : a.parameters) out << name << " = " << figure(value) << "\n";
+    for (const auto& [name, text] : a.texts) out << name << " = " << quoted(text) << "\n";
   }
   if (!edit.nets.empty()) {
     out << "\n[connections]\n";

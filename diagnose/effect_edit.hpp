@@ -14,6 +14,7 @@ struct AddedInstance {
   std::string name, type;
   std::vector<std::pair<std::string, double>> parameters;  // SI
   std::string comment;                                     // one line above it in the variant
+  std::vector<std::pair<std::string, std::string>> texts = {};  // text parameters (a context channel's name)
 };
 
 struct AddedNet {
@@ -33,6 +34,9 @@ struct EffectEdit {
   std::vector<AddedNet> nets;
   std::vector<ParameterChange> changed;
 };
+
+// `more` after `into`: both effects inserted (diagnose inserts one effect after another).
+void append_effect(EffectEdit& into, const EffectEdit& more);
 
 // Applies the edit to a netlist as read (a NetlistEdit body).
 void apply_effect(const EffectEdit& edit, Netlist& netlist);

@@ -42,8 +42,17 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
 }
 
 std::string judge_held_out(double gain_pct, std::optional<double> energy_before, std::optional<double> energy_after,
-                           bool* passed) {
+                           double inactive_share_pct, bool* passed) {
   *passed = false;
+  if (std::abs(inactive_share_pct) < kGateSettings.inactive_energy_pct) {
+    if (gain_pct < -kGateSettings.inactive_slack_pct)
+      return format("held out: inactive there (%.2f %% of their energy), yet the residual grows by %.1f %%",
+                    inactive_share_pct, -gain_pct);
+    *passed = true;
+    return format("passed the in-sample gates; inactive on the held-out recordings (%.2f %% of their energy), which "
+                  "neither confirm nor contradict it",
+                  inactive_share_pct);
+  }
   if (gain_pct < kGateSettings.holdout_gain_pct)
     return format("held out: the residual falls by %.1f %%, under %.0f %%", gain_pct, kGateSettings.holdout_gain_pct);
   if (energy_before && energy_after &&

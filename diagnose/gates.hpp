@@ -15,6 +15,11 @@ struct GateSettings {
   double delta_bic = -10.0;          // at most this (very strong evidence on the effective-sample BIC)
   double holdout_gain_pct = 10.0;    // at least this reduction of the held-out weighted squared residual
   double energy_slack_pct = 0.25;    // the held-out |energy error| may not grow by more than this
+  // A conditional effect (a load set by a temperature) that draws less than this share of the
+  // held-out battery energy is inactive there: those recordings can neither confirm nor refute
+  // it, and it passes if it leaves their residual within inactive_slack_pct of where it was.
+  double inactive_energy_pct = 1.0;
+  double inactive_slack_pct = 1.0;
   double indistinguishable_bic = 6.0;  // passed candidates within this of the best are reported with it
   int max_iterations = 4;            // Gauss-Newton iterations after the linear step
   double screen_fraction = 0.005;    // a linear step lowering the calibrated residual by less is not simulated
@@ -31,9 +36,10 @@ struct InSampleVerdict {
 InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
                                 const EffectSize& size, double delta_bic, int recordings);
 
-// The held-out gate; sets *passed and returns the reason.
+// The held-out gate; sets *passed and returns the reason. `inactive_share_pct`: for a
+// conditional effect, the share of the held-out battery energy it moves (else NaN).
 std::string judge_held_out(double gain_pct, std::optional<double> energy_before, std::optional<double> energy_after,
-                           bool* passed);
+                           double inactive_share_pct, bool* passed);
 
 std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates);
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,

@@ -43,14 +43,27 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
     n.settings.rtol = std::min(n.settings.rtol, kDiagnoseRtol);
     out.started = start_from_recording(rec, n, l);
     if (edit) edit(n, l);
+    drive.bind_context(n, l);
   });
   const auto observable = model->observable_variables();
   check_against_model(rec, model->system, observable);
   out.driven.assign(drive.driven().begin(), drive.driven().end());
 
+  // A log column that drives an input is no measurement of the model, under any other name the
+  // map gives it too (the i3 log's speed is the driver's target and would be body.v): its residual
+  // is the model driver's tracking error alone.
+  const auto drives_it = [&](const std::string& name) {
+    if (drive.drives(name)) return true;
+    const auto from = rec.mapped_from.find(name);
+    if (from == rec.mapped_from.end()) return false;
+    for (const std::string& driven : drive.driven())
+      if (auto d = rec.mapped_from.find(driven); d != rec.mapped_from.end() && d->second.log_column == from->second.log_column)
+        return true;
+    return false;
+  };
   std::vector<VarId> outputs;
   for (const RecordingColumn& c : rec.columns) {
-    if (drive.drives(c.name)) continue;
+    if (drives_it(c.name)) continue;
     out.measured.push_back(c.name);
     outputs.push_back(model->system.find(c.name));
   }

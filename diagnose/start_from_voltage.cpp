@@ -42,8 +42,10 @@ double mean_residual(const std::string& model_path, const Recording& window, con
   });
   if (model) *model = run.model;
   const std::vector<double>& m = window.find(column)->values;
-  std::size_t s = 0;
-  while (run.measured[s] != column) ++s;
+  // a column named like a voltage that is no measurement (body.v, driven as the speed) says nothing
+  const auto at = std::find(run.measured.begin(), run.measured.end(), column);
+  if (at == run.measured.end()) return 0.0;
+  const std::size_t s = static_cast<std::size_t>(at - run.measured.begin());
   double sum = 0.0;
   int count = 0;
   for (std::size_t k = 0; k < m.size() && window.time[k] - window.time[0] <= kWindow; ++k)

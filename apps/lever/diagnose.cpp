@@ -87,8 +87,29 @@ void print_verdict(const diagnose::Diagnosis& d) {
     for (const std::string& s : d.verdict.indistinguishable) std::cout << " " << s;
     std::cout << "\n";
   }
+  const diagnose::HoldoutFigures& with_first = d.found.empty() ? d.holdout_after : d.found.front().holdout_after;
   std::cout << "  held out: battery-energy error " << percent(d.holdout_before.energy_error_pct) << " -> "
-            << percent(d.holdout_after.energy_error_pct) << "\n";
+            << percent(with_first.energy_error_pct) << "\n";
+  if (d.found.size() < 2 && d.remaining.effect == d.verdict.effect) return;
+  // Each effect found was inserted and the recordings diagnosed again.
+  for (std::size_t k = 1; k < d.found.size(); ++k) {
+    const diagnose::FoundEffect& f = d.found[k];
+    std::cout << "then, with the effects before it inserted: " << f.verdict.effect << " in " << f.verdict.component << "\n  "
+              << f.verdict.explanation << "\n";
+  }
+  for (const diagnose::FoundEffect& f : d.found) {
+    std::cout << "  " << f.verdict.effect << " as refitted with the others:";
+    for (const diagnose::FittedParameter& p : f.verdict.parameters)
+      if (p.fitted) std::cout << " " << p.name << " = " << figure(p.value) << (p.unit.empty() ? "" : " " + p.unit);
+    std::cout << "; energy";
+    for (const auto& [file, joules] : f.energy_J) std::cout << " " << file << " " << figure(joules / 1e6) << " MJ";
+    std::cout << "\n";
+  }
+  if (!d.found.empty())
+    std::cout << "after " << d.found.size() << " effect" << (d.found.size() > 1 ? "s" : "") << ": " << d.remaining.effect
+              << (d.remaining.effect == "none" || d.remaining.effect == "unexplained" ? "\n  " + d.remaining.explanation : "")
+              << "\n  held out with all of them: battery-energy error " << percent(d.holdout_before.energy_error_pct)
+              << " -> " << percent(d.holdout_after.energy_error_pct) << "\n";
 }
 
 // A bar on the terminal while the fits run; nothing when standard error is not a terminal.
@@ -152,6 +173,8 @@ std::function<int()> add_diagnose(CLI::App& app) {
     }
     const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
     if (request.progress) std::fprintf(stderr, "\r%*s\r", 100, "");
+    for (const auto& [file, defects] : d.defects)
+      if (!defects.empty()) std::cout << diagnose::describe_defects(file, defects);
     for (std::size_t r = 0; r < d.baselines.size(); ++r) {
       print_baseline(d.baselines[r]);
       print_mismatch(d.mismatches[r]);

@@ -16,6 +16,7 @@ struct CaseResult {
   std::string effect, component, channel;
   std::map<std::string, double> parameters;  // fitted, SI
   std::vector<std::string> indistinguishable;  // "effect@component" the verdict reports as fitting alike
+  std::vector<std::string> later;              // "effect@component" found after the verdict, in later rounds
   std::optional<double> energy_before, energy_after;  // held-out battery-energy error, %
   double seconds = 0;
   double cpu_seconds = 0;  // CPU time of the diagnosis over all its threads: its time on one core

@@ -82,6 +82,7 @@ std::string verdict(const CaseResult& r) {
   std::string v = r.effect + " @ " + (r.component.empty() ? "-" : r.component);
   if (!r.channel.empty()) v += " (" + r.channel + ")";
   for (const std::string& alike : r.indistinguishable) v += (&alike == &r.indistinguishable.front() ? "; alike: " : ", ") + alike;
+  for (const std::string& more : r.later) v += "; then " + more;
   return v;
 }
 
@@ -101,7 +102,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
          "before/after % | wall s | CPU s |\n|---|---|---|---|---|---|---|---|---|\n";
   int effect_cases = 0, right_effect = 0, right_component = 0, right_parameters = 0, energy_cut = 0, errors = 0;
   int energy_cases = 0, energy_cut_there = 0, energy_under_2 = 0, in_set = 0;
-  int null_cases = 0, null_named = 0, null_unexplained = 0;
+  int null_cases = 0, null_named = 0, null_unexplained = 0, second_effect = 0;
   std::vector<double> seconds, cpu;
   std::map<std::string, std::pair<int, int>> per_effect;  // right top-1, cases
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -122,6 +123,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
       continue;
     }
     ++effect_cases;
+    second_effect += !r.later.empty();
     right_effect += s.effect;
     in_set += s.effect_in_set;
     right_component += s.component;
@@ -143,6 +145,7 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
       << "  - held-out battery-energy error cut by >= 50 % and under 2 %: " << share(energy_cut, effect_cases) << "\n"
       << "    - of the cases whose held-out error was >= 1 % before: " << share(energy_cut_there, energy_cases) << "\n"
       << "    - held-out battery-energy error under 2 % after: " << share(energy_under_2, effect_cases) << "\n"
+      << "  - a second effect named in a later round (each case conceals one): " << share(second_effect, effect_cases) << "\n"
       << "- null cases: " << null_cases << "\n"
       << "  - an effect named: " << share(null_named, null_cases) << "\n"
       << "  - unexplained: " << share(null_unexplained, null_cases) << "\n"

@@ -24,6 +24,7 @@ void write_result(const std::string& path, const CaseResult& r) {
         << r.channel << "\n";
     for (const auto& [name, value] : r.parameters) out << "parameter\t" << name << "\t" << value << "\n";
     for (const std::string& alike : r.indistinguishable) out << "indistinguishable\t" << alike << "\n";
+    for (const std::string& more : r.later) out << "later\t" << more << "\n";
     out << "energy_before\t";
     optional(r.energy_before) << "\nenergy_after\t";
     optional(r.energy_after) << "\nseconds\t" << r.seconds << "\ncpu_seconds\t" << r.cpu_seconds << "\n";
@@ -49,6 +50,7 @@ CaseResult run_case(const std::string& dir) {
     r.channel = d.verdict.channel;
     for (const auto& p : d.verdict.parameters) r.parameters[p.name] = p.value;
     r.indistinguishable = d.verdict.indistinguishable;
+    for (std::size_t k = 1; k < d.found.size(); ++k) r.later.push_back(d.found[k].verdict.effect + "@" + d.found[k].verdict.component);
     r.energy_before = d.holdout_before.energy_error_pct;
     r.energy_after = d.holdout_after.energy_error_pct;
   } catch (const std::exception& e) {
@@ -86,6 +88,7 @@ CaseResult read_result(const std::string& dir) {
     else if (key == "seconds") r.seconds = std::stod(value);
     else if (key == "cpu_seconds") r.cpu_seconds = std::stod(value);
     else if (key == "indistinguishable") r.indistinguishable.push_back(value);
+    else if (key == "later") r.later.push_back(value);
     else if (key == "parameter") {
       const auto second = value.find('\t');
       if (second != std::string::npos) r.parameters[value.substr(0, second)] = std::stod(value.substr(second + 1));

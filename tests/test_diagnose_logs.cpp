@@ -1,0 +1,178 @@
+// lever diagnose on foreign logs (issue 7): logs the project makes itself in the TU Munich i3
+// dataset's format (';', units in brackets, a Latin-1 degree sign, the current negative while
+// discharging, SOC in %), read through the shipped map models/maps/bmw_i3_log.toml, with a cabin
+// heater concealed in the truth: a load set by the ambient temperature, which only the log's
+// context channel carries. The heater's energy is the truth's own, never lever's output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/run_lever.hpp"
+#include "tests/support/signal_table.hpp"
+#include "tests/support/summary_json.hpp"
+
+namespace {
+
+using lever::test::json_number;
+using lever::test::read_file;
+using lever::test::run_lever;
+using lever::test::ScratchDirectory;
+using lever::test::SignalTable;
+using lever::test::source_path;
+
+constexpr double kGHeat = 150.0;   // [W/K] the concealed heater
+constexpr double kSetPoint = 294.15;  // [K] AmbientLoad's default set point, 21 C
+
+// Hills: the road climbs 30 m and comes back down every kilometre (of distance, as a real road's
+// elevation is: a car at rest stays where it is).
+double hill_elevation(double distance) { return 500.0 + 15.0 * (1.0 - std::cos(2.0 * M_PI * distance / 1000.0)); }
+
+// The i3 with a heater drawing kGHeat*(21 C - T_ambient) from the pack, at a constant ambient;
+// with `hill`, on the road of hill_elevation (ElevationGrade reading it as a table).
+// `distance`: the car's distance over time (a flat run of the same cycle), for the hills' table.
+std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill, const SignalTable* distance = nullptr) {
+  const std::string path = dir.file("truth.toml");
+  std::ofstream out(path);
+  if (hill) {
+    std::ofstream table(dir.file("hill.csv"));
+    table << "time,value\n";
+    for (std::size_t k = 0; k < distance->rows(); ++k)
+      if (k == 0 || distance->time()[k] > distance->time()[k - 1])
+        table << distance->time()[k] << "," << hill_elevation(distance->column("body.s")[k]) << "\n";
+  }
+  out << "[model]\nbase = \"" << source_path("models/bmw_i3.toml") << "\"\n"
+      << (hill ? "remove = [\"flat\"]\n\n[components.road]\ntype = \"ElevationGrade\"\nscale = 1.0\nfile = \"" +
+                     dir.file("hill.csv") + "\"\n\n"
+               : "\n")
+      << "[components.ambient]\ntype = \"Constant\"\nk = " << ambient_c + 273.15 << "\n\n"
+      << "[components.heater]\ntype = \"AmbientLoad\"\nG_heat = " << kGHeat << "\n\n"
+      << "[components.battery]\nT_start = \"" << ambient_c << " C\"\nT_amb = \"" << ambient_c << " C\"\n"
+      << "SOC_start = 0.8\n\n"
+      << "[connections]\nheater_T = [\"ambient.y\", \"heater.T\"]\n"
+      << "heater_p = [\"battery.p\", \"heater.p\"]\nheater_n = [\"battery.n\", \"heater.n\"]\n"
+      << (hill ? "road_grade = [\"road.y\", \"body.grade\"]\nroad_v = [\"body.speed\", \"road.v\"]\n" : "");
+  return path;
+}
+
+struct TruthLog {
+  std::string log;
+  double heater_J = 0.0;  // the truth's heater energy over the log
+};
+
+// Simulates the truth on `cycle` and writes what the car's logger would: the dataset's columns
+// and units, a Latin-1 header, the current's sign flipped, the elevation (500 m when flat).
+TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const std::string& cycle, double seconds,
+                  double ambient_c, bool hill = false) {
+  const std::string out = dir.file(name + "_truth.csv");
+  const auto simulate = [&](const std::string& truth) {
+    const auto run = run_lever({"simulate", truth, "--cycle", cycle, "--stop-time", std::to_string(seconds), "--interval", "0.1",
+                                "--signals", "body.v,body.s,battery.v,battery.i,battery.SOC,battery.T,motor.tau,heater.E_elec",
+                                "-o", out});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return lever::test::read_signal_csv(out);
+  };
+  SignalTable s = simulate(write_truth(dir, ambient_c, false));
+  if (hill) s = simulate(write_truth(dir, ambient_c, true, &s));
+  TruthLog t;
+  t.log = dir.file(name + ".csv");
+  std::ofstream log(t.log, std::ios::binary);
+  const std::string deg = "\xb0";  // Latin-1, as the dataset writes it
+  log << "Time [s];Velocity [km/h];Elevation [m];Motor Torque [Nm];Battery Voltage [V];Battery Current [A];"
+      << "Battery Temperature [" << deg << "C];SoC [%];Heating Power CAN [kW];Ambient Temperature [" << deg << "C]\n";
+  double previous = -1;
+  for (std::size_t k = 0; k < s.rows(); ++k) {
+    const double time = s.time()[k];
+    if (time <= previous) continue;  // an event's repeated row
+    previous = time;
+    const double heater_W = kGHeat * std::max(0.0, kSetPoint - (ambient_c + 273.15));
+    char row[400];
+    std::snprintf(row, sizeof row, "%.1f;%.3f;%.2f;%.2f;%.3f;%.3f;%.2f;%.3f;%.3f;%.1f\n", time, s.column("body.v")[k] * 3.6,
+                  hill ? hill_elevation(s.column("body.s")[k]) : 500.0,
+                  s.column("motor.tau")[k], s.column("battery.v")[k], -s.column("battery.i")[k],
+                  s.column("battery.T")[k] - 273.15, 100 * s.column("battery.SOC")[k], heater_W / 1e3, ambient_c);
+    log << row;
+  }
+  t.heater_J = s.column("heater.E_elec").back();
+  return t;
+}
+
+// The logger's own fault: one sample of the voltage column 15 V off, at `time`.
+void add_voltage_spike(const std::string& log, double time) {
+  std::ifstream in(log, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string line, out;
+  while (std::getline(text, line)) {
+    if (std::abs(std::atof(line.c_str()) - time) < 1e-6 && line.find(';') != std::string::npos) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ';');) cells.push_back(cell);
+      cells[4] = std::to_string(std::atof(cells[4].c_str()) + 15.0);  // Battery Voltage [V]
+      line.clear();
+      for (std::size_t k = 0; k < cells.size(); ++k) line += (k ? ";" : "") + cells[k];
+    }
+    out += line + "\n";
+  }
+  std::ofstream(log, std::ios::binary) << out;
+}
+
+// Fitted on a winter log (2 C) and held out on a summer one (22 C, above the set point: the
+// heater is off). The heater's power follows the ambient temperature, which only the log's
+// context channel carries: diagnose must name ambient_load, not a constant load (which the summer
+// log refutes), with G_heat and the energy it draws near the truth's. A spike the logger put in
+// the voltage is reported as a defect and excluded, not explained.
+TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature) {
+  const ScratchDirectory dir;
+  const TruthLog winter = make_log(dir, "winter", "udds", 300, 2.0);
+  add_voltage_spike(winter.log, 123.4);
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  ASSERT_GT(winter.heater_J, 0.5e6);
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(json, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
+  EXPECT_NEAR(json_number(json, {"energy_J", "summer.csv"}), 0.0, 0.01 * winter.heater_J) << "off above the set point";
+  EXPECT_NE(json.find("\"verdicts\": [{\"effect\": \"ambient_load\""), std::string::npos);
+  const std::size_t defects = json.find("\"defects\": {\"winter.csv\": [{\"channel\": \"battery.v\", \"kind\": \"spike\"");
+  EXPECT_NE(defects, std::string::npos) << json.substr(json.find("\"defects\""), 300);
+  EXPECT_NEAR(json_number(json.substr(defects), {"t_start"}), 123.4, 0.05);
+  EXPECT_NE(run.out.find("spike"), std::string::npos) << "standard output says so";
+  // the revised model runs on its own, heater unbound (20 C, below the set point: it heats a little)
+  const auto revised = run_lever({"simulate", dir.file("out/model_revised.toml"), "--cycle", "udds", "--stop-time", "60",
+                                  "--signals", "body.v", "-o", dir.file("revised.csv")});
+  EXPECT_EQ(revised.exit_code, 0) << revised.err;
+}
+
+// Two effects at once: the winter log also climbs and descends hills of 30 m. Both are found, one
+// after the other, the first refitted together with the second (inserted alone, the first
+// absorbs part of the second: a heater of 230 W/K takes the hills' climb).
+TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
+  const ScratchDirectory dir;
+  const TruthLog winter = make_log(dir, "winter", "udds", 600, 2.0, true);
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  const std::size_t verdicts = json.find("\"verdicts\": [");
+  ASSERT_NE(verdicts, std::string::npos);
+  const std::size_t heater = json.find("{\"effect\": \"ambient_load\"", verdicts);
+  const std::size_t grade = json.find("{\"effect\": \"grade_profile\"", verdicts);
+  ASSERT_NE(heater, std::string::npos) << run.out;
+  ASSERT_NE(grade, std::string::npos) << run.out;
+  // whichever came first, each as refitted together with the other
+  EXPECT_NEAR(json_number(json.substr(grade), {"parameters", "scale"}), 1.0, 0.15) << run.out;
+  EXPECT_NEAR(json_number(json.substr(heater), {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(json.substr(heater), {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
+  const std::string revised = read_file(dir.file("out/model_revised.toml"));
+  EXPECT_NE(revised.find("AmbientLoad"), std::string::npos);
+  EXPECT_NE(revised.find("ElevationGrade"), std::string::npos);
+}
+
+}  // namespace
