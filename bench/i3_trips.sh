@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# lever diagnose on the two real BMW i3 trips of the TU Munich dataset (issue 7's proof; the
+# trips are not in the repository: ../shared/data/bmw_i3/, or DATA=dir). Each trip is fitted with
+# the other held out, through the shipped column map, which gives lever no heating or A/C channel.
+# Prints the verdicts with their energies beside the heating + A/C energy the trips recorded.
+#
+#   bench/i3_trips.sh [OUT]        # OUT defaults to /tmp/i3_trips
+set -euo pipefail
+cd "$(dirname "$0")/.."
+data=${DATA:-../shared/data/bmw_i3}
+out=${1:-/tmp/i3_trips}
+mkdir -p "$out"
+
+# Heating (CAN) + A/C energy a trip recorded [MJ]: both columns in kW at the log's own steps.
+recorded_climate_MJ() {
+  awk -F';' 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i ~ /^Heating Power CAN/) h = i; if ($i ~ /^AirCon Power/) a = i; if ($i ~ /^Time/) t = i }; next }
+             { if (NR > 2) e += (prev_h + prev_a) * ($t - prev_t); prev_h = $h; prev_a = $a; prev_t = $t }
+             END { printf "%.3f", e / 1000 }' "$1"
+}
+
+for fit in TripB30 TripA26; do
+  held=$([ "$fit" = TripB30 ] && echo TripA26 || echo TripB30)
+  echo "== fitted on $fit, held out $held"
+  echo "recorded heating + A/C: $fit $(recorded_climate_MJ "$data/$fit.csv") MJ, $held $(recorded_climate_MJ "$data/$held.csv") MJ"
+  /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" build/lever diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
+    --recording "$data/$fit.csv" --holdout "$data/$held.csv" --report "$out/$fit" 2>&1 |
+    grep -E "^verdict|^  The model|^then|as refitted|^after|held out|^  battery energy error|diagnose:|^  fail|^  PASS" | head -40
+done
