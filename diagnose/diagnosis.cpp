@@ -25,6 +25,7 @@ namespace {
 
 constexpr double kThresholdResolution = 0.25;  // [K] the grid switching_thresholds starts from
 constexpr int kMaxEffects = 4;                 // rounds of diagnose-insert-diagnose
+constexpr double kLaterEnergyShare = 1.0;      // [%] of the battery energy an effect after the first must move
 
 std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) {
   std::vector<FittedParameter> out;
@@ -212,6 +213,16 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
     r.reason = in.reason;
     s.in_sample = in.passed;
+    // Once an effect is in, a further one must be new physics that moves energy, not a parameter
+    // nudged to soak up what the first left: on single-effect cases a motor's loss level, barely
+    // used, was named second in 4 of 40 before this.
+    if (s.in_sample && !earlier.empty() && std::abs(r.energy_share_pct) < kLaterEnergyShare) {
+      s.in_sample = false;
+      char text[160];
+      std::snprintf(text, sizeof text, "after the effects found before it, moves the battery energy by %.2f %%, under %.0f %%",
+                    r.energy_share_pct, kLaterEnergyShare);
+      r.reason = text;
+    }
   };
   const auto score = [](const Scored& s) { return s.result.delta_bic + s.result.prior_penalty; };
   std::vector<Scored> scored;

@@ -45,6 +45,13 @@ RecordingDrive::~RecordingDrive() {
   for (const std::string& f : files_) std::filesystem::remove(f, ignored);
 }
 
+void RecordingDrive::point_at_table(InstanceDecl& instance, const RecordingColumn& column, const std::string& where) {
+  const std::string path = temporary_table_path(instance.name);
+  files_.push_back(path);
+  write_table(path, recording_.time, column.values);
+  instance.parameters["file"] = generated_value(std::filesystem::absolute(path).string(), where);
+}
+
 void RecordingDrive::drive_inputs(Netlist& netlist, const Library& library) {
   for (InstanceDecl& instance : netlist.components) {
     if (instance.type != kCycleType) continue;
@@ -55,11 +62,8 @@ void RecordingDrive::drive_inputs(Netlist& netlist, const Library& library) {
       const std::string name = instance.name + "." + port.name;
       const RecordingColumn* column = recording_.find(name);
       if (!column) continue;
-      const std::string path = temporary_table_path(instance.name);
-      files_.push_back(path);
-      write_table(path, recording_.time, column->values);
       const std::string where = recording_.file + " column " + name;
-      instance.parameters["file"] = generated_value(std::filesystem::absolute(path).string(), where);
+      point_at_table(instance, *column, where);
       instance.parameters["time_column"] = generated_value("time", where);
       instance.parameters["speed_column"] = generated_value("value", where);
       driven_.insert(name);
@@ -87,11 +91,8 @@ void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
     const std::string channel = text_parameter(instance, *type, "channel");
     const RecordingColumn* column = recording_.find_context(channel);
     if (!column) continue;
-    const std::string path = temporary_table_path(instance.name);
-    files_.push_back(path);
-    write_table(path, recording_.time, column->values);
     const std::string where = recording_.file + " context channel " + channel;
-    instance.parameters["file"] = generated_value(std::filesystem::absolute(path).string(), where);
+    point_at_table(instance, *column, where);
     if (type->find_parameter("bound")) instance.parameters["bound"] = generated_value(1.0, where);
   }
 }

@@ -36,6 +36,10 @@ class RecordingDrive {
   const std::set<std::string>& driven() const { return driven_; }
 
  private:
+  // Writes `column` over time to a temporary table (removed with this object) and sets the
+  // instance's `file` to it.
+  void point_at_table(InstanceDecl& instance, const RecordingColumn& column, const std::string& where);
+
   const Recording& recording_;
   std::set<std::string> driven_;
   std::vector<std::string> files_;
