@@ -33,6 +33,7 @@ inline constexpr double kParameterTolerance = 0.05;
 struct EffectSize {
   double energy_share_pct = 0.0;   // battery-energy change over the fitting recordings, % of it
   double coldest_temperature = 0.0, warmest_temperature = 0.0;  // [K] of the fitting recordings
+  bool after_other_effects = false;  // a later round: effects found before it are in the model
 };
 
 struct Candidate {

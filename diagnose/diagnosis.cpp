@@ -25,7 +25,6 @@ namespace {
 
 constexpr double kThresholdResolution = 0.25;  // [K] the grid switching_thresholds starts from
 constexpr int kMaxEffects = 4;                 // rounds of diagnose-insert-diagnose
-constexpr double kLaterEnergyShare = 1.0;      // [%] of the battery energy an effect after the first must move
 
 std::vector<FittedParameter> reported(const Candidate& c, const EffectFit& fit) {
   std::vector<FittedParameter> out;
@@ -52,12 +51,7 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
   std::map<std::string, double> out;
   for (std::size_t r = 0; r < with.size(); ++r) {
     const SimulatedRecording& run = with[r];
-    const std::vector<double>& t = run.recording.time;
-    const auto integral = [&](const std::vector<double>& p) {
-      double e = 0.0;
-      for (std::size_t k = 1; k < t.size(); ++k) e += 0.5 * (p[k] + p[k - 1]) * (t[k] - t[k - 1]);
-      return e;
-    };
+    const auto integral = [&](const std::vector<double>& p) { return time_integral(run.recording.time, p); };
     std::optional<double> drawn;
     for (const AddedInstance& a : own.added)
       for (const char* power : {".P_elec", ".P_loss"})
@@ -129,6 +123,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   const Residuals hold_baseline = weighted_residuals(hold_runs, sigma);
   const double base_energy = simulated_battery_energy(base_runs);
   EffectSize size;
+  size.after_other_effects = !earlier.empty();
   size.coldest_temperature = INFINITY, size.warmest_temperature = -INFINITY;
   for (const SimulatedRecording& run : base_runs)
     if (auto T = run.context.find(run.roles.battery_T()); T != run.context.end())
@@ -213,16 +208,6 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
     r.reason = in.reason;
     s.in_sample = in.passed;
-    // Once an effect is in, a further one must be new physics that moves energy, not a parameter
-    // nudged to soak up what the first left: on single-effect cases a motor's loss level, barely
-    // used, was named second in 4 of 40 before this.
-    if (s.in_sample && !earlier.empty() && std::abs(r.energy_share_pct) < kLaterEnergyShare) {
-      s.in_sample = false;
-      char text[160];
-      std::snprintf(text, sizeof text, "after the effects found before it, moves the battery energy by %.2f %%, under %.0f %%",
-                    r.energy_share_pct, kLaterEnergyShare);
-      r.reason = text;
-    }
   };
   const auto score = [](const Scored& s) { return s.result.delta_bic + s.result.prior_penalty; };
   std::vector<Scored> scored;

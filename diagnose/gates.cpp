@@ -38,6 +38,9 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
   }
   const std::string small = candidate.immaterial(fit.values, size);
   if (!small.empty()) return {false, "immaterial: " + small};
+  if (size.after_other_effects && std::abs(size.energy_share_pct) < kGateSettings.later_energy_pct)
+    return {false, format("after the effects found before it, moves the battery energy by %.2f %%, under %.0f %%",
+                          size.energy_share_pct, kGateSettings.later_energy_pct)};
   return {true, format("delta BIC %.1f against the calibrated model", delta_bic)};
 }
 

@@ -20,6 +20,10 @@ struct GateSettings {
   // it, and it passes if it leaves their residual within inactive_slack_pct of where it was.
   double inactive_energy_pct = 1.0;
   double inactive_slack_pct = 1.0;
+  // Once an effect is in, a further one must be new physics that moves energy, not a parameter
+  // nudged to soak up what the first left: on single-effect cases a motor's loss level, barely
+  // used, was named second in 4 of 40 without this.
+  double later_energy_pct = 1.0;
   double indistinguishable_bic = 6.0;  // passed candidates within this of the best are reported with it
   int max_iterations = 4;            // Gauss-Newton iterations after the linear step
   double screen_fraction = 0.005;    // a linear step lowering the calibrated residual by less is not simulated

@@ -87,13 +87,18 @@ Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const 
   return out;
 }
 
+double time_integral(const std::vector<double>& time, const std::vector<double>& values) {
+  double e = 0.0;
+  for (std::size_t k = 1; k < time.size(); ++k) e += 0.5 * (values[k] + values[k - 1]) * (time[k] - time[k - 1]);
+  return e;
+}
+
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs) {
   double e = 0.0;
   for (const SimulatedRecording& run : runs) {
     const auto p = run.context.find(run.roles.battery_P());
     if (p == run.context.end()) continue;
-    const std::vector<double>& t = run.recording.time;
-    for (std::size_t k = 1; k < t.size(); ++k) e += 0.5 * (p->second[k] + p->second[k - 1]) * (t[k] - t[k - 1]);
+    e += time_integral(run.recording.time, p->second);
   }
   return e;
 }

@@ -59,6 +59,9 @@ using ChannelSigma = std::map<std::string, double>;
 Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const ChannelSigma& sigma,
                              const std::string& offset_channel = "", double offset = 0.0);
 
+// The integral of `values` over `time` (trapezoids).
+double time_integral(const std::vector<double>& time, const std::vector<double>& values);
+
 // The battery energy each run's model draws, integral of battery.P over the recording (0 without one).
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs);
 
