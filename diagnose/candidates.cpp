@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "core/parameter_scope.hpp"
@@ -281,6 +282,40 @@ void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
   out.push_back(std::move(c));
 }
 
+// A payload (passengers, luggage) that differs between the fitting recordings: one mass for each,
+// applied while that recording is simulated and no other. Held-out recordings carry none (their
+// load is unknown), so it passes the held-out gate only as an effect inactive there.
+void add_payload(const Model& model, const InstanceDecl& body, const std::vector<std::string>& recordings,
+                 std::vector<Candidate>& out) {
+  if (recordings.size() < 2) return;  // with one recording a payload is the mass_error
+  const std::string v = body.name;
+  const double m = instance_parameter(model, v, "m");
+  Candidate c;
+  c.effect = "payload";
+  c.component = v;
+  c.where = "in the load " + v + " carries";
+  c.per_recording = true;
+  c.conditional = true;
+  for (const std::string& r : recordings) {
+    c.parameters.push_back({"m_extra[" + std::filesystem::path(r).filename().string() + "]", "kg", 0.0, -150.0, 500.0, 50.0});
+    c.parameters.back().prior = 150.0;  // two adults and their luggage
+  }
+  c.edit = [v, m, recordings](const std::vector<double>& x) {
+    EffectEdit e;
+    for (std::size_t k = 0; k < recordings.size(); ++k)
+      e.changed.push_back({v, "m", m + x[k], "lever diagnose: payload, fitted per recording", recordings[k]});
+    return e;
+  };
+  c.immaterial = [m](const std::vector<double>& x, const EffectSize&) -> std::string {
+    double largest = 0.0;
+    for (double dm : x) largest = std::max(largest, std::abs(dm) / m);
+    if (largest >= kParameterTolerance) return "";
+    return "a payload of at most " + percent_text(largest) + " of the mass, within the model's " +
+           percent_text(kParameterTolerance) + " parameter tolerance";
+  };
+  out.push_back(std::move(c));
+}
+
 bool has_context(const std::vector<std::string>& context, const std::string& name) {
   return std::find(context.begin(), context.end(), name) != context.end();
 }
@@ -361,14 +396,15 @@ double instance_parameter(const Model& model, const std::string& instance, const
 }
 
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
-                                         const std::vector<std::string>& context) {
+                                         const std::vector<std::string>& context,
+                                         const std::vector<std::string>& recordings) {
   std::vector<Candidate> out;
   for (const InstanceDecl& i : model.netlist.components)
     if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, i.name, out);
   for (const InstanceDecl& i : model.netlist.components) {
     const ComponentType& type = type_of(model, i);
     if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
-    if (i.type == "VehicleBody") add_body_effects(model, i, out);
+    if (i.type == "VehicleBody") add_body_effects(model, i, out), add_payload(model, i, recordings, out);
     if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, out);
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);

@@ -47,6 +47,7 @@ struct Candidate {
   bool first_required = false;        // every fitted subset keeps parameter 0 (the effect's own)
   bool switching_thresholds = false;  // parameters 1 and 2 are thresholds found on a grid (thermostatic_load)
   bool conditional = false;           // acts only in some conditions (a temperature): may be inactive held out
+  bool per_recording = false;         // one parameter per fitting recording (payload), none on the others
   std::string where;                  // plain words: where it goes ("on mgb's shaft")
 };
 
@@ -66,9 +67,11 @@ inline const std::string kAmbientChannel = "T_ambient";    // [K]
 // a Constant drives its grade); RegenLimit's cap; an offset on each measured channel that does not
 // start the model (start_from_recording). With the context channels every fitting recording has:
 // the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
-// temperature (ambient_load).
+// temperature (ambient_load). With two fitting `recordings` (files as given) or more: a payload
+// of the body fitted per recording.
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
-                                         const std::vector<std::string>& context = {});
+                                         const std::vector<std::string>& context = {},
+                                         const std::vector<std::string>& recordings = {});
 
 // A top-level instance's parameter value in SI, as the netlist sets it.
 double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter);

@@ -44,6 +44,12 @@ std::vector<std::string> shared_context(const RecordingSet& fitting) {
   return names;
 }
 
+std::vector<std::string> recording_files(const RecordingSet& set) {
+  std::vector<std::string> files;
+  for (const Recording& r : set.recordings()) files.push_back(r.file);
+  return files;
+}
+
 // The energy an inserted effect draws or dissipates over each recording: the integral of the
 // power its own instances draw (P_elec, P_loss), else the battery energy it changes.
 std::map<std::string, double> effect_energy(const EffectEdit& own, const std::vector<SimulatedRecording>& with,
@@ -84,15 +90,14 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
                          const std::vector<FittedEffect>& earlier, RoundWinner* winner) {
   Diagnosis d;
   const EffectEdit inserted = inserted_edit(earlier);
-  const NetlistEdit with_inserted = [&inserted](Netlist& n, const Library&) { apply_effect(inserted, n); };
   int done = 0, total = 0;
   auto tick = [&](const std::string& what) {
     ++done;
     if (request.progress) request.progress(done, std::max(total, done), what);
   };
 
-  const std::vector<SimulatedRecording> base_runs = fitting.simulate(with_inserted);
-  const std::vector<SimulatedRecording> hold_runs = holdout.simulate(with_inserted);
+  const std::vector<SimulatedRecording> base_runs = fitting.simulate(inserted);
+  const std::vector<SimulatedRecording> hold_runs = holdout.simulate(inserted);
   for (const SimulatedRecording& run : base_runs) {
     d.baselines.push_back(run_baseline(run));
     for (const StartOverride& s : fitting.inferred_starts()[d.baselines.size() - 1]) {
@@ -131,7 +136,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
                                  size.warmest_temperature = std::max(size.warmest_temperature, x);
 
   std::vector<Candidate> library =
-      candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting));
+      candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting),
+                        recording_files(fitting));
   // an effect found before is in the model now; the others are fitted together with them
   library.erase(std::remove_if(library.begin(), library.end(),
                                [&](const Candidate& c) {
@@ -242,7 +248,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     if (c.edit) {
       const EffectEdit edit = c.edit(s.fit.values);
       try {
-        s.hold_runs = holdout.simulate([edit](Netlist& n, const Library&) { apply_effect(edit, n); });
+        s.hold_runs = holdout.simulate(edit);
       } catch (const SolverError& e) {
         const std::string what = e.what();
         r.reason = "held out: the solver cannot run the model with it (" + what.substr(0, what.find('\n')) + ")";

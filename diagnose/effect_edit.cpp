@@ -29,7 +29,7 @@ void append_effect(EffectEdit& into, const EffectEdit& more) {
   into.changed.insert(into.changed.end(), more.changed.begin(), more.changed.end());
 }
 
-void apply_effect(const EffectEdit& edit, Netlist& netlist) {
+void apply_effect(const EffectEdit& edit, Netlist& netlist, const std::string& recording) {
   auto removed = [&](const std::string& end) {
     const std::string instance = end.substr(0, end.find('.'));
     return std::find(edit.removed.begin(), edit.removed.end(), instance) != edit.removed.end();
@@ -50,7 +50,8 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist) {
   const SourceLoc where{"lever diagnose", 0, 0};
   for (const ParameterChange& p : edit.changed)
     for (InstanceDecl& instance : netlist.components)
-      if (instance.name == p.instance) instance.parameters[p.parameter] = generated_value(p.value, "lever diagnose");
+      if (instance.name == p.instance && (p.recording.empty() || p.recording == recording))
+        instance.parameters[p.parameter] = generated_value(p.value, "lever diagnose");
   for (const AddedInstance& a : edit.added) {
     InstanceDecl instance;
     instance.name = a.name;
@@ -73,6 +74,10 @@ std::string effect_variant_text(const EffectEdit& edit, const std::string& base_
                                 const std::vector<std::string>& header) {
   std::ostringstream out;
   for (const std::string& line : header) out << "# " << line << "\n";
+  for (const ParameterChange& p : edit.changed)
+    if (!p.recording.empty())
+      out << "# " << p.instance << "." << p.parameter << " = " << figure(p.value) << " while simulating " << p.recording
+          << " only" << (p.comment.empty() ? "" : " (" + p.comment + ")") << "\n";
   out << "\n[model]\nbase = " << quoted(base_written) << "\n";
   if (!edit.removed.empty()) {
     out << "remove = [";
@@ -81,11 +86,12 @@ std::string effect_variant_text(const EffectEdit& edit, const std::string& base_
   }
   std::vector<std::string> instances;  // changed ones, each once, in order
   for (const ParameterChange& p : edit.changed)
-    if (std::find(instances.begin(), instances.end(), p.instance) == instances.end()) instances.push_back(p.instance);
+    if (p.recording.empty() && std::find(instances.begin(), instances.end(), p.instance) == instances.end())
+      instances.push_back(p.instance);
   for (const std::string& name : instances) {
     out << "\n[components." << name << "]\n";
     for (const ParameterChange& p : edit.changed) {
-      if (p.instance != name) continue;
+      if (p.instance != name || !p.recording.empty()) continue;
       out << p.parameter << " = " << figure(p.value);
       if (!p.comment.empty()) out << "   # " << p.comment;
       out << "\n";

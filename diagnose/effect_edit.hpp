@@ -26,6 +26,9 @@ struct ParameterChange {
   std::string instance, parameter;
   double value = 0.0;  // SI
   std::string comment;
+  // A value fitted for one recording only (a payload): applied when that recording (its file as
+  // given) is simulated, and no other; "" for every recording.
+  std::string recording = "";
 };
 
 struct EffectEdit {
@@ -38,11 +41,13 @@ struct EffectEdit {
 // `more` after `into`: both effects inserted (diagnose inserts one effect after another).
 void append_effect(EffectEdit& into, const EffectEdit& more);
 
-// Applies the edit to a netlist as read (a NetlistEdit body).
-void apply_effect(const EffectEdit& edit, Netlist& netlist);
+// Applies the edit to a netlist as read (a NetlistEdit body) for simulating `recording` (a file
+// as given; "" for none): changes meant for other recordings are left out.
+void apply_effect(const EffectEdit& edit, Netlist& netlist, const std::string& recording = "");
 
 // A variant of `base_written` (the path as the variant will name it): [model] base and remove,
 // the changed parameters, the added instances and nets, `header` as comment lines at the top.
+// A change for one recording only is not the netlist's: it is written as a comment.
 std::string effect_variant_text(const EffectEdit& edit, const std::string& base_written,
                                 const std::vector<std::string>& header);
 

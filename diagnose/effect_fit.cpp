@@ -15,11 +15,6 @@
 namespace lever::diagnose {
 namespace {
 
-NetlistEdit netlist_edit(const Candidate& c, const std::vector<double>& values) {
-  const EffectEdit edit = c.edit(values);
-  return [edit](Netlist& n, const Library&) { apply_effect(edit, n); };
-}
-
 // Normalised coordinates: x = (value - none)/step.
 struct Box {
   std::vector<double> lo, hi;
@@ -95,7 +90,7 @@ std::optional<Residuals> evaluate(const FitSetup& setup, const Candidate& candid
   }
   std::vector<SimulatedRecording> simulated;
   try {
-    simulated = setup.recordings.simulate(netlist_edit(candidate, values));
+    simulated = setup.recordings.simulate(candidate.edit(values));
   } catch (const SolverError&) {
     // an effect this large takes the model where it cannot run (a pack that cannot carry the
     // current): that point is no fit, and the search steps back from it

@@ -24,8 +24,9 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
     return {false, format("delta BIC %.1f against the calibrated model, above %.0f: not enough evidence", delta_bic,
                           kGateSettings.delta_bic)};
   const std::vector<double> before = baseline.rss_by_recording(recordings), after = fit.residuals.rss_by_recording(recordings);
+  // a payload fitted per recording may leave a recording that carries none as it was
   for (int r = 0; r < recordings; ++r)
-    if (!(after[r] < before[r]))
+    if (after[r] > before[r] || (!(after[r] < before[r]) && !candidate.per_recording))
       return {false, format("it fits recording %.0f of the fitting set worse than the model as written", r + 1.0)};
   for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
     const FreeParameter& p = candidate.parameters[j];
@@ -81,6 +82,9 @@ std::string verdict_explanation(const Candidate& candidate, const CandidateResul
   std::string text;
   if (!candidate.edit)
     text = "The recording's channel " + result.channel + " carries an offset (sensor_offset), the model is right:";
+  else if (candidate.per_recording)
+    text = "The recordings differ " + candidate.where + " (" + result.effect +
+           ", fitted per recording; the held-out recordings keep the model as written):";
   else if (!candidate.edit(std::vector<double>(candidate.parameters.size(), 0.0)).changed.empty())
     text = "The model has " + candidate.where + " wrong (" + result.effect + "):";
   else

@@ -9,6 +9,7 @@
 #include "core/model.hpp"
 #include "diagnose/recording.hpp"
 #include "diagnose/recording_defects.hpp"
+#include "diagnose/effect_edit.hpp"
 #include "diagnose/simulated_recording.hpp"
 #include "diagnose/start_from_voltage.hpp"
 
@@ -35,8 +36,9 @@ class RecordingSet {
   const std::string& model_path() const { return model_path_; }
   const std::vector<Recording>& recordings() const { return recordings_; }
   bool empty() const { return recordings_.empty(); }
-  // Every recording simulated with `edit` applied (one evaluation); counts evaluations.
-  std::vector<SimulatedRecording> simulate(const NetlistEdit& edit = {}) const;
+  // Every recording simulated with `edit` applied (one evaluation; a change meant for one
+  // recording only on that one); counts evaluations.
+  std::vector<SimulatedRecording> simulate(const EffectEdit& edit = {}) const;
   int evaluations() const { return evaluations_; }
   // Starts inferred from each recording itself (soc_start_from_voltage), applied to every simulation.
   const std::vector<std::vector<StartOverride>>& inferred_starts() const { return starts_; }

@@ -32,7 +32,9 @@ double hill_elevation(double distance) { return 500.0 + 15.0 * (1.0 - std::cos(2
 // The i3 with a heater drawing kGHeat*(21 C - T_ambient) from the pack, at a constant ambient;
 // with `hill`, on the road of hill_elevation (ElevationGrade reading it as a table).
 // `distance`: the car's distance over time (a flat run of the same cycle), for the hills' table.
-std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill, const SignalTable* distance = nullptr) {
+// `payload_kg`: carried on top of the EPA test weight.
+std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill, const SignalTable* distance = nullptr,
+                        double payload_kg = 0.0) {
   const std::string path = dir.file("truth.toml");
   std::ofstream out(path);
   if (hill) {
@@ -50,6 +52,7 @@ std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill
       << "[components.heater]\ntype = \"AmbientLoad\"\nG_heat = " << kGHeat << "\n\n"
       << "[components.battery]\nT_start = \"" << ambient_c << " C\"\nT_amb = \"" << ambient_c << " C\"\n"
       << "SOC_start = 0.8\n\n"
+      << "[components.body]\nm = \"" << 1417.5 + payload_kg << " kg\"\n\n"
       << "[connections]\nheater_T = [\"ambient.y\", \"heater.T\"]\n"
       << "heater_p = [\"battery.p\", \"heater.p\"]\nheater_n = [\"battery.n\", \"heater.n\"]\n"
       << (hill ? "road_grade = [\"road.y\", \"body.grade\"]\nroad_v = [\"body.speed\", \"road.v\"]\n" : "");
@@ -64,7 +67,7 @@ struct TruthLog {
 // Simulates the truth on `cycle` and writes what the car's logger would: the dataset's columns
 // and units, a Latin-1 header, the current's sign flipped, the elevation (500 m when flat).
 TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const std::string& cycle, double seconds,
-                  double ambient_c, bool hill = false) {
+                  double ambient_c, bool hill = false, double payload_kg = 0.0) {
   const std::string out = dir.file(name + "_truth.csv");
   const auto simulate = [&](const std::string& truth) {
     const auto run = run_lever({"simulate", truth, "--cycle", cycle, "--stop-time", std::to_string(seconds), "--interval", "0.1",
@@ -73,8 +76,8 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return lever::test::read_signal_csv(out);
   };
-  SignalTable s = simulate(write_truth(dir, ambient_c, false));
-  if (hill) s = simulate(write_truth(dir, ambient_c, true, &s));
+  SignalTable s = simulate(write_truth(dir, ambient_c, false, nullptr, payload_kg));
+  if (hill) s = simulate(write_truth(dir, ambient_c, true, &s, payload_kg));
   TruthLog t;
   t.log = dir.file(name + ".csv");
   std::ofstream log(t.log, std::ios::binary);
@@ -173,6 +176,31 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   const std::string revised = read_file(dir.file("out/model_revised.toml"));
   EXPECT_NE(revised.find("AmbientLoad"), std::string::npos);
   EXPECT_NE(revised.find("ElevationGrade"), std::string::npos);
+}
+
+// A payload in one of two fitting logs (summer: the heater is off): 200 kg, two passengers and
+// their luggage, on top of the EPA test weight the model carries. One mass for both logs would
+// be wrong for each; diagnose fits the payload per recording and says so, and the held-out log
+// keeps the model as written.
+TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
+  const ScratchDirectory dir;
+  constexpr double kPayload = 200.0;
+  const TruthLog loaded = make_log(dir, "loaded", "udds", 500, 22.0, false, kPayload);
+  const TruthLog empty = make_log(dir, "empty", "us06", 300, 22.0);
+  const TruthLog held = make_log(dir, "held", "hwfet", 300, 22.0);
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              "--recording", loaded.log, "--recording", empty.log, "--holdout", held.log, "--report",
+                              dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  ASSERT_NE(json.find("\"verdict\": {\"effect\": \"payload\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "m_extra[loaded.csv]"}), kPayload, 0.2 * kPayload) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "m_extra[empty.csv]"}), 0.0, 0.2 * kPayload) << run.out;
+  EXPECT_NE(run.out.find("fitted per recording"), std::string::npos) << run.out;
+  // the revised model is the model as written for any other recording: the payloads are comments
+  const std::string revised = read_file(dir.file("out/model_revised.toml"));
+  EXPECT_NE(revised.find("while simulating"), std::string::npos) << revised;
+  EXPECT_EQ(revised.find("\nm = "), std::string::npos) << revised;
 }
 
 }  // namespace
