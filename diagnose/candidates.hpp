@@ -34,6 +34,9 @@ struct EffectSize {
   double energy_share_pct = 0.0;   // battery-energy change over the fitting recordings, % of it
   double coldest_temperature = 0.0, warmest_temperature = 0.0;  // [K] of the fitting recordings
   bool after_other_effects = false;  // a later round: effects found before it are in the model
+  // A conditional effect's battery-energy change on each fitting recording, % of that recording's
+  // (empty for the others): on a recording where it is inactive it need not fit better.
+  std::vector<double> recording_share_pct;
 };
 
 struct Candidate {

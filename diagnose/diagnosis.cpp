@@ -211,6 +211,12 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
         r.prior_penalty += std::pow((s.fit.values[j] - c.parameters[j].none) / c.parameters[j].prior, 2);
     size.energy_share_pct = c.edit ? 100.0 * (simulated_battery_energy(s.fit.runs) - base_energy) / std::abs(base_energy) : 0.0;
     r.energy_share_pct = size.energy_share_pct;
+    size.recording_share_pct.clear();
+    if (c.conditional && c.edit)
+      for (std::size_t k = 0; k < base_runs.size(); ++k) {
+        const double e = simulated_battery_energy(base_runs[k]);
+        size.recording_share_pct.push_back(e != 0.0 ? 100.0 * (simulated_battery_energy(s.fit.runs[k]) - e) / std::abs(e) : 0.0);
+      }
     const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
     r.reason = in.reason;
     s.in_sample = in.passed;

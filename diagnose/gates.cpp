@@ -24,10 +24,17 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
     return {false, format("delta BIC %.1f against the calibrated model, above %.0f: not enough evidence", delta_bic,
                           kGateSettings.delta_bic)};
   const std::vector<double> before = baseline.rss_by_recording(recordings), after = fit.residuals.rss_by_recording(recordings);
-  // a payload fitted per recording may leave a recording that carries none as it was
-  for (int r = 0; r < recordings; ++r)
-    if (after[r] > before[r] || (!(after[r] < before[r]) && !candidate.per_recording))
-      return {false, format("it fits recording %.0f of the fitting set worse than the model as written", r + 1.0)};
+  for (int r = 0; r < recordings; ++r) {
+    if (after[r] < before[r]) continue;
+    // A payload fitted per recording may leave a recording that carries none as it was; a
+    // conditional effect inactive on a recording (a heater on a summer trip) may leave it within
+    // the slack the held-out gate allows such a recording.
+    if (candidate.per_recording && !(after[r] > before[r])) continue;
+    const bool inactive = r < static_cast<int>(size.recording_share_pct.size()) &&
+                          std::abs(size.recording_share_pct[r]) < kGateSettings.inactive_energy_pct;
+    if (inactive && after[r] <= before[r] * (1.0 + kGateSettings.inactive_slack_pct / 100.0)) continue;
+    return {false, format("it fits recording %.0f of the fitting set worse than the model as written", r + 1.0)};
+  }
   for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
     const FreeParameter& p = candidate.parameters[j];
     if (!fit.active[j]) continue;
@@ -97,6 +104,7 @@ std::string verdict_explanation(const Candidate& candidate, const CandidateResul
     text += line;
   }
   text.back() = '.';
+  if (before.nrmse.empty()) return text + " No held-out recording confirms it.";
   if (before.energy_error_pct && after.energy_error_pct)
     text += format(" On the held-out recordings the battery-energy error goes from %.2f %% to %.2f %%", *before.energy_error_pct,
                    *after.energy_error_pct);

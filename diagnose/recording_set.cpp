@@ -93,13 +93,14 @@ double time_integral(const std::vector<double>& time, const std::vector<double>&
   return e;
 }
 
+double simulated_battery_energy(const SimulatedRecording& run) {
+  const auto p = run.context.find(run.roles.battery_P());
+  return p == run.context.end() ? 0.0 : time_integral(run.recording.time, p->second);
+}
+
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs) {
   double e = 0.0;
-  for (const SimulatedRecording& run : runs) {
-    const auto p = run.context.find(run.roles.battery_P());
-    if (p == run.context.end()) continue;
-    e += time_integral(run.recording.time, p->second);
-  }
+  for (const SimulatedRecording& run : runs) e += simulated_battery_energy(run);
   return e;
 }
 

@@ -65,6 +65,7 @@ Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const 
 double time_integral(const std::vector<double>& time, const std::vector<double>& values);
 
 // The battery energy each run's model draws, integral of battery.P over the recording (0 without one).
+double simulated_battery_energy(const SimulatedRecording& run);
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs);
 
 }  // namespace lever::diagnose

@@ -152,6 +152,27 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
   EXPECT_EQ(revised.exit_code, 0) << revised.err;
 }
 
+// Winter and summer fitted together, none held out: the heater is inactive on the summer log
+// (22 C, above the set point), which leaves it as it was. That is no reason to reject the heater;
+// a constant load, which the summer log refutes, is not named.
+TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
+  const ScratchDirectory dir;
+  const TruthLog winter = make_log(dir, "winter", "udds", 300, 2.0);
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              "--recording", winter.log, "--recording", summer.log, "--report", dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(json, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
+  const std::size_t verdicts = json.find("\"verdicts\": [");
+  ASSERT_NE(verdicts, std::string::npos);
+  const std::string found = json.substr(verdicts, json.find("\"energy_J\"", verdicts) - verdicts);
+  EXPECT_EQ(found.find("constant_load"), std::string::npos) << found;
+  EXPECT_NE(run.out.find("No held-out recording confirms it."), std::string::npos) << run.out;
+}
+
 // Two effects at once: the winter log also climbs and descends hills of 30 m. Both are found, one
 // after the other, the first refitted together with the second (inserted alone, the first
 // absorbs part of the second: a heater of 230 W/K takes the hills' climb).
