@@ -160,16 +160,22 @@ std::vector<std::vector<double>> read_grid(const std::string& path) {
 }
 
 // The i3 and Volt cell tables come from the same proxy cell scaled by capacity (30.51 Ah to 60 Ah
-// and to 26 Ah): the i3's resistances are the Volt's times 26/60, its capacitances times 60/26,
-// and the OCV (capacity-free) is the same, at every SOC and temperature.
+// and to 26 Ah): at 25 C the i3's resistances are the Volt's times 26/60, its capacitances times
+// 60/26, and the OCV (capacity-free) is the same at every SOC and temperature. Away from 25 C the
+// i3's three resistances follow one Arrhenius factor, 17.1 kJ/mol (models/bmw_i3/battery/README.md).
 TEST(BmwI3, CellTablesAreTheProxyCellScaledToSixtyAmpHours) {
   const std::map<std::string, double> factor = {{"ocv", 1.0},         {"r0", 26.0 / 60}, {"r1", 26.0 / 60},
                                                 {"r2", 26.0 / 60},    {"c1", 60 / 26.0}, {"c2", 60 / 26.0}};
+  constexpr double kActivation = 17.1e3, kGas = 8.314462618, kReference = 298.15;
   for (const auto& [kind, k] : factor) {
     const auto i3 = read_grid(source_path("models/bmw_i3/battery/i3_cell_" + kind + ".csv"));
     const auto volt = read_grid(source_path("models/volt/battery/volt_cell_" + kind + ".csv"));
     ASSERT_EQ(i3.size(), volt.size()) << kind;
     ASSERT_GT(i3.size(), 5u) << kind;
+    const bool resistance = kind[0] == 'r';
+    std::size_t reference = 1;  // the 25 C column (the only one of the capacitances)
+    while (reference + 1 < i3[0].size() && std::abs(i3[0][reference] - kReference) > 1e-6) ++reference;
+    ASSERT_NEAR(i3[0][reference], kReference, 1e-6) << kind;
     for (std::size_t r = 0; r < i3.size(); ++r) {
       ASSERT_EQ(i3[r].size(), volt[r].size()) << kind;
       for (std::size_t c = 0; c < i3[r].size(); ++c) {
@@ -177,8 +183,12 @@ TEST(BmwI3, CellTablesAreTheProxyCellScaledToSixtyAmpHours) {
           if (!std::isnan(volt[r][c])) {
             EXPECT_EQ(i3[r][c], volt[r][c]) << kind << " breakpoints";
           }
-        } else {
+        } else if (!resistance || c == reference) {
           EXPECT_NEAR(i3[r][c], k * volt[r][c], 1e-8 * std::abs(k * volt[r][c])) << kind << " row " << r;
+        } else {
+          const double arrhenius = std::exp(kActivation / kGas * (1.0 / i3[0][c] - 1.0 / kReference));
+          const double expected = k * volt[r][reference] * arrhenius;
+          EXPECT_NEAR(i3[r][c], expected, 1e-8 * expected) << kind << " row " << r << " column " << c;
         }
       }
     }

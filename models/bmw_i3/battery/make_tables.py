@@ -12,6 +12,7 @@ docs/battery-pack.md); only the capacity scaling differs:
 The Leaf data are read where the Volt keeps them (models/volt/battery/), not copied.
 """
 import importlib.util
+import math
 import os
 import sys
 
@@ -27,6 +28,14 @@ _spec.loader.exec_module(volt)
 
 I3_CELL_AH = 60.0  # Samsung SDI prismatic NMC cell (../shared/data/bmw_i3/README.md)
 R_SCALE = volt.LEAF_CELL_AH / I3_CELL_AH
+# One activation energy for all three resistances, R0's: identified from the i3's own logs
+# (README.md here, "Temperature"). Ecker's 48.5 and 30.3 kJ/mol for R1 and R2 put 10 V of slow
+# polarisation on the pack at 4 C that the winter trip's voltage does not show.
+ACTIVATION_ENERGY = {kind: volt.ACTIVATION_ENERGY["r0"] for kind in ("r0", "r1", "r2")}
+
+
+def arrhenius(kind, t):
+    return math.exp(ACTIVATION_ENERGY[kind] / volt.GAS_CONSTANT * (1.0 / t - 1.0 / volt.T_REF))
 
 
 def write_grid(name, comment, socs, temperatures_k, value):
@@ -70,15 +79,16 @@ def main():
         f"{socs[0]:.4f} and above {socs[-1]:.4f} the table holds its edge row.",
     ]
     for kind, label in (("r0", "series resistance R0"), ("r1", "fast RC resistance R1"), ("r2", "slow RC resistance R2")):
-        ea = volt.ACTIVATION_ENERGY[kind]
+        ea = ACTIVATION_ENERGY[kind]
         write_grid(
             f"i3_cell_{kind}.csv",
             [f"Cell {label} [Ohm] over SOC and temperature."] + provenance + scaling + [
                 f"MODELLED: other temperatures, Arrhenius R(T) = R(25 C)*exp(Ea/Rg*(1/T - 1/298.15 K)) with",
-                f"Ea = {ea / 1e3:.1f} kJ/mol, Rg = {volt.GAS_CONSTANT} J/(mol*K) (Ecker et al. 2015, JES 162 A1836).",
+                f"Ea = {ea / 1e3:.1f} kJ/mol, Rg = {volt.GAS_CONSTANT} J/(mol*K): Ecker et al. 2015 (JES 162 A1836) for R0,",
+                "and for R1 and R2 too as the i3's logs show (README.md, \"Temperature\").",
             ],
             socs, temperatures_k,
-            lambda soc, t, kind=kind: fits[soc][column[kind.upper() + "_ohm"]] * R_SCALE * volt.arrhenius(kind, t))
+            lambda soc, t, kind=kind: fits[soc][column[kind.upper() + "_ohm"]] * R_SCALE * arrhenius(kind, t))
     for kind, label in (("c1", "fast RC capacitance C1"), ("c2", "slow RC capacitance C2")):
         write_grid(
             f"i3_cell_{kind}.csv",
