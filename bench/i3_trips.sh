@@ -2,7 +2,9 @@
 # lever diagnose on the two real BMW i3 trips of the TU Munich dataset (issue 7's proof; the
 # trips are not in the repository: ../shared/data/bmw_i3/, or DATA=dir). Each trip is fitted with
 # the other held out, through the shipped column map, which gives lever no heating or A/C channel.
-# Prints the verdicts with their energies beside the heating + A/C energy the trips recorded.
+# Then both trips are fitted together (no held-out trip): the summer trip is what tells a heater
+# from a constant load. Prints the verdicts with their energies beside the heating + A/C energy
+# the trips recorded.
 #
 #   bench/i3_trips.sh [OUT]        # OUT defaults to /tmp/i3_trips
 set -euo pipefail
@@ -26,3 +28,9 @@ for fit in TripB30 TripA26; do
     --recording "$data/$fit.csv" --holdout "$data/$held.csv" --report "$out/$fit" 2>&1 |
     grep -E "^verdict|^  The model|^then|as refitted|^after|held out|^  battery energy error|diagnose:|^  fail|^  PASS" | head -40
 done
+
+echo "== fitted on both, none held out"
+echo "recorded heating + A/C: TripB30 $(recorded_climate_MJ "$data/TripB30.csv") MJ, TripA26 $(recorded_climate_MJ "$data/TripA26.csv") MJ"
+/usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" build/lever diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
+  --recording "$data/TripB30.csv" --recording "$data/TripA26.csv" --report "$out/both" 2>&1 |
+  grep -E "^verdict|^  The model|^then|as refitted|^after|diagnose:|^  fail|^  PASS" | head -40

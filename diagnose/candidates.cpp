@@ -257,8 +257,10 @@ void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<
 }
 
 void add_regen_limit(const Model& model, const InstanceDecl& limit, std::vector<Candidate>& out) {
-  out.push_back(scaled_parameter(model, "regen_limit", limit.name, "tau_abs", "N*m", limit.name + "'s regeneration cap",
-                                 0.05, 1.5, 0.1, 0.4));
+  Candidate c = scaled_parameter(model, "regen_limit", limit.name, "tau_abs", "N*m", limit.name + "'s regeneration cap",
+                                 0.05, 1.5, 0.1, 0.4);
+  c.probe_cap = true;  // set at the motor's own limit (the i3), it binds in no braking the model asks for
+  out.push_back(std::move(c));
 }
 
 void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {

@@ -51,6 +51,7 @@ struct Candidate {
   bool switching_thresholds = false;  // parameters 1 and 2 are thresholds found on a grid (thermostatic_load)
   bool conditional = false;           // acts only in some conditions (a temperature): may be inactive held out
   bool per_recording = false;         // one parameter per fitting recording (payload), none on the others
+  bool probe_cap = false;             // parameter 0 is a cap that may bind nowhere as written: probed along its range
   std::string where;                  // plain words: where it goes ("on mgb's shaft")
 };
 

@@ -15,6 +15,11 @@
 namespace lever::diagnose {
 namespace {
 
+// Where a cap with no sensitivity at its value as written is tried: these fractions of the way
+// from that value to the farther bound of its range.
+constexpr double kProbeFractions[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+constexpr int kGoldenSections = 6;  // each two evaluations; brackets the best probe to 1 % of the range
+
 // Normalised coordinates: x = (value - none)/step.
 struct Box {
   std::vector<double> lo, hi;
@@ -232,11 +237,95 @@ void finish(const Candidate& candidate, const Refinement& r, const Calibration& 
   fit.calibrated = shifted(fit.residuals, jointly_calibrated(fit.residuals.r, pointers, r.lo, r.hi, r.x, calibration));
 }
 
+// A cap that binds nowhere at its value as written (a regeneration limit above every braking
+// the model asks for) has no sensitivity there, and the linear step cannot leave it. It is
+// probed instead along its range; from the best, if it lowers the residual by more than the
+// screen, Gauss-Newton as for any fit.
+std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate& candidate,
+                                         const std::vector<std::vector<double>>& columns, const Calibration& calibration,
+                                         double screen_fraction, int max_iterations) {
+  const auto moves = [&](const std::vector<double>& column) {
+    double sum = 0.0;
+    for (double x : column) sum += x * x;
+    return sum > 1e-9 * setup.baseline.rss();
+  };
+  if (!columns.front().empty() && moves(columns.front())) return std::nullopt;  // it binds somewhere: the usual fit
+  const FreeParameter& p = candidate.parameters.front();
+  const Box box = box_of(candidate);
+  std::vector<double> start;
+  for (const FreeParameter& q : candidate.parameters) start.push_back(q.none);
+  // the cap, and in a later round the earlier effects' parameters that move the residual, from
+  // their fitted values (their `none`)
+  std::vector<int> others;
+  for (std::size_t j = 1; j < candidate.parameters.size(); ++j)
+    if (!columns[j].empty() && moves(columns[j])) others.push_back(static_cast<int>(j));
+  std::vector<const std::vector<double>*> other_columns;
+  std::vector<double> other_lo, other_hi;
+  for (int j : others) other_columns.push_back(&columns[j]), other_lo.push_back(box.lo[j]), other_hi.push_back(box.hi[j]);
+  // A cap's value with the others' linear step on its residual (an earlier heater gives back
+  // what a cap now explains): the cost of that step and all the values.
+  const double far = std::abs(p.upper - p.none) > std::abs(p.lower - p.none) ? p.upper : p.lower;
+  const auto probe = [&](double fraction, std::vector<double>* values) -> double {
+    *values = start;
+    (*values)[0] = p.none + fraction * (far - p.none);
+    std::optional<Residuals> e = evaluate(setup, candidate, *values, nullptr);
+    if (!e) return INFINITY;
+    if (others.empty()) return e->rss();
+    const BoxSolution ls = box_least_squares(e->r, other_columns, other_lo, other_hi);
+    for (std::size_t a = 0; a < others.size(); ++a) {
+      const FreeParameter& q = candidate.parameters[others[a]];
+      (*values)[others[a]] = std::clamp(q.none + ls.x[a] * q.step, q.lower, q.upper);
+    }
+    return ls.cost;
+  };
+  // along the range, then golden sections between the best probe's neighbours: a cap's residual
+  // has a kink where it starts to bind, which differences across it would misjudge
+  std::vector<double> best_values, values;
+  double best_cost = (1.0 - screen_fraction) * setup.baseline.rss(), best_fraction = 0.0;
+  for (double fraction : kProbeFractions)
+    if (const double cost = probe(fraction, &values); cost < best_cost)
+      best_cost = cost, best_values = values, best_fraction = fraction;
+  if (best_values.empty()) return std::nullopt;
+  const double spacing = kProbeFractions[1] - kProbeFractions[0];
+  double lo = std::max(0.0, best_fraction - spacing), hi = std::min(1.0, best_fraction + spacing);
+  constexpr double kGolden = 0.6180339887498949;
+  for (int it = 0; it < kGoldenSections; ++it) {
+    const double left = hi - kGolden * (hi - lo), right = lo + kGolden * (hi - lo);
+    std::vector<double> left_values, right_values;
+    const double left_cost = probe(left, &left_values), right_cost = probe(right, &right_values);
+    if (left_cost < right_cost) hi = right; else lo = left;
+    if (std::min(left_cost, right_cost) < best_cost)
+      best_cost = std::min(left_cost, right_cost), best_values = left_cost < right_cost ? left_values : right_values;
+  }
+  EffectFit best;
+  std::optional<Residuals> e = evaluate(setup, candidate, best_values, &best.runs);
+  if (!e) return std::nullopt;
+  best.values = best_values, best.residuals = std::move(*e), best.start = start;
+  best.active.assign(candidate.parameters.size(), false);
+  Refinement r;
+  std::vector<int> subset = {0};
+  subset.insert(subset.end(), others.begin(), others.end());
+  for (int j : subset) {
+    best.active[j] = true;
+    r.subset.push_back(j);
+    r.x.push_back((best.values[j] - candidate.parameters[j].none) / candidate.parameters[j].step);
+    r.cols.push_back(difference_column(setup, candidate, best.values, j, best.residuals));
+    r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
+  }
+  // the earlier effects, if any, settle with the cap where it is
+  if (!others.empty()) refine(setup, candidate, start, r, best, -INFINITY, 1.0, true, max_iterations);
+  finish(candidate, r, calibration, best);
+  return best;
+}
+
 }  // namespace
 
 EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const std::vector<std::vector<double>>& columns,
                      std::vector<double> start, const Calibration& calibration, const Residuals& calibrated_baseline,
                      double screen_fraction, int max_iterations) {
+  if (candidate.probe_cap)
+    if (std::optional<EffectFit> probed = fit_from_probes(setup, candidate, columns, calibration, screen_fraction, max_iterations))
+      return *probed;
   const Box box = box_of(candidate);
   for (std::size_t j = 0; j < start.size(); ++j)
     if (!(candidate.switching_thresholds && j > 0)) start[j] = candidate.parameters[j].none;

@@ -29,14 +29,21 @@ constexpr double kSetPoint = 294.15;  // [K] AmbientLoad's default set point, 21
 // elevation is: a car at rest stays where it is).
 double hill_elevation(double distance) { return 500.0 + 15.0 * (1.0 - std::cos(2.0 * M_PI * distance / 1000.0)); }
 
-// The i3 with a heater drawing kGHeat*(21 C - T_ambient) from the pack, at a constant ambient;
-// with `hill`, on the road of hill_elevation (ElevationGrade reading it as a table).
-// `distance`: the car's distance over time (a flat run of the same cycle), for the hills' table.
-// `payload_kg`: carried on top of the EPA test weight.
-std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill, const SignalTable* distance = nullptr,
-                        double payload_kg = 0.0) {
+// What the truth carries beyond the model as written.
+struct Truth {
+  double ambient_c = 22.0;     // constant ambient; the heater draws kGHeat*(21 C - it)
+  bool hill = false;           // on the road of hill_elevation (ElevationGrade reading it as a table)
+  double payload_kg = 0.0;     // on top of the EPA test weight
+  double regen_cap = 0.0;      // [N*m] RegenLimit's tau_abs at the axle (0: the model's own)
+};
+
+// The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
+// distance over time (a flat run of the same cycle), for the hills' table.
+std::string write_truth(const ScratchDirectory& dir, const Truth& truth, const SignalTable* distance = nullptr) {
   const std::string path = dir.file("truth.toml");
   std::ofstream out(path);
+  const bool hill = truth.hill && distance;
+  const double ambient_c = truth.ambient_c;
   if (hill) {
     std::ofstream table(dir.file("hill.csv"));
     table << "time,value\n";
@@ -52,7 +59,8 @@ std::string write_truth(const ScratchDirectory& dir, double ambient_c, bool hill
       << "[components.heater]\ntype = \"AmbientLoad\"\nG_heat = " << kGHeat << "\n\n"
       << "[components.battery]\nT_start = \"" << ambient_c << " C\"\nT_amb = \"" << ambient_c << " C\"\n"
       << "SOC_start = 0.8\n\n"
-      << "[components.body]\nm = \"" << 1417.5 + payload_kg << " kg\"\n\n"
+      << "[components.body]\nm = \"" << 1417.5 + truth.payload_kg << " kg\"\n\n"
+      << (truth.regen_cap > 0 ? "[components.regen_limit]\ntau_abs = \"" + std::to_string(truth.regen_cap) + " N*m\"\n\n" : "")
       << "[connections]\nheater_T = [\"ambient.y\", \"heater.T\"]\n"
       << "heater_p = [\"battery.p\", \"heater.p\"]\nheater_n = [\"battery.n\", \"heater.n\"]\n"
       << (hill ? "road_grade = [\"road.y\", \"body.grade\"]\nroad_v = [\"body.speed\", \"road.v\"]\n" : "");
@@ -67,7 +75,9 @@ struct TruthLog {
 // Simulates the truth on `cycle` and writes what the car's logger would: the dataset's columns
 // and units, a Latin-1 header, the current's sign flipped, the elevation (500 m when flat).
 TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const std::string& cycle, double seconds,
-                  double ambient_c, bool hill = false, double payload_kg = 0.0) {
+                  const Truth& truth) {
+  const double ambient_c = truth.ambient_c;
+  const bool hill = truth.hill;
   const std::string out = dir.file(name + "_truth.csv");
   const auto simulate = [&](const std::string& truth) {
     const auto run = run_lever({"simulate", truth, "--cycle", cycle, "--stop-time", std::to_string(seconds), "--interval", "0.1",
@@ -76,8 +86,8 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return lever::test::read_signal_csv(out);
   };
-  SignalTable s = simulate(write_truth(dir, ambient_c, false, nullptr, payload_kg));
-  if (hill) s = simulate(write_truth(dir, ambient_c, true, &s, payload_kg));
+  SignalTable s = simulate(write_truth(dir, truth));
+  if (hill) s = simulate(write_truth(dir, truth, &s));
   TruthLog t;
   t.log = dir.file(name + ".csv");
   std::ofstream log(t.log, std::ios::binary);
@@ -129,9 +139,9 @@ void add_voltage_spike(const std::string& log, double time) {
 // the voltage is reported as a defect and excluded, not explained.
 TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature) {
   const ScratchDirectory dir;
-  const TruthLog winter = make_log(dir, "winter", "udds", 300, 2.0);
+  const TruthLog winter = make_log(dir, "winter", "udds", 300, {.ambient_c = 2.0});
   add_voltage_spike(winter.log, 123.4);
-  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
   ASSERT_GT(winter.heater_J, 0.5e6);
   const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
                               "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
@@ -157,8 +167,8 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
 // a constant load, which the summer log refutes, is not named.
 TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
   const ScratchDirectory dir;
-  const TruthLog winter = make_log(dir, "winter", "udds", 300, 2.0);
-  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  const TruthLog winter = make_log(dir, "winter", "udds", 300, {.ambient_c = 2.0});
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
   const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
                               "--recording", winter.log, "--recording", summer.log, "--report", dir.file("out")});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
@@ -178,8 +188,8 @@ TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
 // absorbs part of the second: a heater of 230 W/K takes the hills' climb).
 TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   const ScratchDirectory dir;
-  const TruthLog winter = make_log(dir, "winter", "udds", 600, 2.0, true);
-  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, 22.0);
+  const TruthLog winter = make_log(dir, "winter", "udds", 600, {.ambient_c = 2.0, .hill = true});
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
   const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
                               "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
@@ -206,9 +216,9 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
 TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
   const ScratchDirectory dir;
   constexpr double kPayload = 200.0;
-  const TruthLog loaded = make_log(dir, "loaded", "udds", 500, 22.0, false, kPayload);
-  const TruthLog empty = make_log(dir, "empty", "us06", 300, 22.0);
-  const TruthLog held = make_log(dir, "held", "hwfet", 300, 22.0);
+  const TruthLog loaded = make_log(dir, "loaded", "udds", 500, {.payload_kg = kPayload});
+  const TruthLog empty = make_log(dir, "empty", "us06", 300, {});
+  const TruthLog held = make_log(dir, "held", "hwfet", 300, {});
   const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
                               "--recording", loaded.log, "--recording", empty.log, "--holdout", held.log, "--report",
                               dir.file("out")});
@@ -222,6 +232,24 @@ TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
   const std::string revised = read_file(dir.file("out/model_revised.toml"));
   EXPECT_NE(revised.find("while simulating"), std::string::npos) << revised;
   EXPECT_EQ(revised.find("\nm = "), std::string::npos) << revised;
+}
+
+// A regeneration cap below the motor's own limit: 600 N*m at the axle, 0.13 g of braking for the
+// i3 (the real trips' lift-off regeneration stops near 840 N*m, 87 N*m at the motor). The model's
+// cap, at the motor's limit, binds in no braking the model asks for, so its sensitivity there is
+// zero and the linear step cannot leave it; diagnose probes it along its range instead. Fitted on
+// the US06, held out on the UDDS, whose hardest stops (1.5 m/s^2) reach the cap too.
+TEST(DiagnoseLogs, ARegenerationCapTheModelNeverReachesIsFoundByProbing) {
+  const ScratchDirectory dir;
+  constexpr double kCap = 600.0;
+  const TruthLog city = make_log(dir, "us06", "us06", 500, {.regen_cap = kCap});
+  const TruthLog held = make_log(dir, "udds", "udds", 300, {.regen_cap = kCap});
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              "--recording", city.log, "--holdout", held.log, "--report", dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  ASSERT_NE(json.find("\"verdict\": {\"effect\": \"regen_limit\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "tau_abs"}), kCap, 0.1 * kCap) << run.out;
 }
 
 }  // namespace
