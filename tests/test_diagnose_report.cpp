@@ -119,6 +119,38 @@ TEST(DiagnoseReport, ShowsVerdictCandidatesAndHeldOutFigures) {
   EXPECT_NE(html.find("discharging"), std::string::npos);
 }
 
+// Several effects one round after another: each with its energy per recording, in MJ; the
+// recordings' own defects in a table of their own, and a plain "none found" without any.
+TEST(DiagnoseReport, ListsTheEffectsFoundAndTheRecordingDefects) {
+  Diagnosis d = small_diagnosis();
+  EXPECT_NE(lever::cli::diagnosis_report_html(d, "m.toml").find("None found"), std::string::npos);
+  EXPECT_EQ(lever::cli::diagnosis_report_html(d, "m.toml").find("Effects found"), std::string::npos);
+  diagnose::FoundEffect heater, hills;
+  heater.verdict = {"ambient_load", "battery", "", {{"G_heat", "W/K", 150.5, 2.0}}, {}, ""};
+  heater.evidence.delta_bic = -120.0;
+  heater.energy_J = {{"winter.csv", 1.5e6}, {"summer.csv", 0.0}};
+  hills.verdict = {"grade_profile", "body", "", {{"scale", "", 0.96, 0.02}}, {}, ""};
+  hills.evidence.delta_bic = -35.0;
+  hills.energy_J = {{"winter.csv", 0.25e6}};
+  d.found = {heater, hills};
+  d.defects = {{"winter.csv", {{"battery.v", "spike", 123.4, 123.4, 1, "one sample 15 V off"}}}, {"summer.csv", {}}};
+  const std::string html = lever::cli::diagnosis_report_html(d, "m.toml");
+  const std::string first = row_of(html, "<tr class=\"found\" data-effect=\"ambient_load\"");
+  const std::string second = row_of(html, "<tr class=\"found\" data-effect=\"grade_profile\"");
+  ASSERT_FALSE(first.empty());
+  ASSERT_FALSE(second.empty());
+  EXPECT_LT(html.find(first), html.find(second)) << "in the order found";
+  EXPECT_NE(first.find("G_heat = 150.5 \u00b1 2 W/K"), std::string::npos) << first;
+  EXPECT_NE(first.find("winter.csv 1.5"), std::string::npos) << first;
+  EXPECT_NE(first.find("summer.csv 0"), std::string::npos) << first;
+  EXPECT_NE(second.find("winter.csv 0.25"), std::string::npos) << second;
+  EXPECT_EQ(html.find("None found"), std::string::npos);
+  const std::string defect = row_of(html, "<tr class=\"defect\"");
+  for (const char* cell : {">winter.csv<", ">battery.v<", ">spike<", ">123.4<", ">one sample 15 V off<"})
+    EXPECT_NE(defect.find(cell), std::string::npos) << cell << " in " << defect;
+  EXPECT_EQ(count(html, "<tr class=\"defect\""), 1u);
+}
+
 TEST(DiagnoseReport, OneBandPerFlaggedWindowInEachResidualPlot) {
   const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
   // Two windows on the fitting recording's two signals; the held-out recording has none.

@@ -77,6 +77,46 @@ void holdout_table(SvgWriter& html, const diagnose::Diagnosis& d) {
   html.close();
 }
 
+// Every effect found, one round after another, with the energy it draws over each recording.
+void found_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  if (d.found.empty()) return;
+  html.text("h3", {}, "Effects found, in the order found");
+  html.open("table", {{"class", "found"}});
+  header(html, {"round", "effect", "component", "parameters (as last refitted)", "delta BIC", "energy [MJ] per recording"});
+  for (std::size_t k = 0; k < d.found.size(); ++k) {
+    const diagnose::FoundEffect& f = d.found[k];
+    std::string energy;
+    for (const auto& [file, joules] : f.energy_J)
+      energy += (energy.empty() ? "" : ", ") + file + " " + number(joules / 1e6, "%.3g");
+    html.open("tr", {{"class", "found"}, {"data-effect", f.verdict.effect}});
+    for (const std::string& cell : {std::to_string(k + 1), f.verdict.effect, f.verdict.component,
+                                    parameters_text(f.verdict.parameters), number(f.evidence.delta_bic, "%.1f"), energy})
+      html.text("td", {}, cell);
+    html.close();
+  }
+  html.close();
+}
+
+// What the recordings' own faults were: found, excluded from every fit, never explained.
+void defects_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+  html.text("h2", {}, "Recording defects");
+  bool any = false;
+  for (const auto& [file, defects] : d.defects) any = any || !defects.empty();
+  if (!any) {
+    html.text("p", {}, "None found: no gap, spike, interpolated or stuck stretch in any recording.");
+    return;
+  }
+  html.text("p", {}, "Excluded from every fit and gate as missing samples, not explained as physics.");
+  html.open("table", {{"class", "defects"}});
+  header(html, {"recording", "channel", "kind", "from [s]", "to [s]", "samples", "what"});
+  for (const auto& [file, defects] : d.defects)
+    for (const diagnose::RecordingDefect& x : defects)
+      row(html, {file, x.channel.empty() ? "(time)" : x.channel, x.kind, number(x.t_start), number(x.t_end),
+                 std::to_string(x.samples), x.detail},
+          {false, false, false, true, true, true, false}, {{"class", "defect"}});
+  html.close();
+}
+
 void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   const diagnose::Verdict& v = d.verdict;
   html.text("h2", {}, "Verdict");
@@ -92,6 +132,7 @@ void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     row(html, {"fit the data as well", set});
   }
   html.close();
+  found_section(html, d);
   html.text("h3", {}, "Held-out figures, before and after");
   holdout_table(html, d);
 }
@@ -189,6 +230,7 @@ std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::strin
   html.open("body");
   html.text("h1", {}, "lever diagnose: " + model_path);
   verdict_section(html, d);
+  defects_section(html, d);
   time_section(html, d);
   region_section(html, d);
   holdout_section(html, d);
