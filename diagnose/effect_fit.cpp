@@ -239,8 +239,8 @@ void finish(const Candidate& candidate, const Refinement& r, const Calibration& 
 
 // A cap that binds nowhere at its value as written (a regeneration limit above every braking
 // the model asks for) has no sensitivity there, and the linear step cannot leave it. It is
-// probed instead along its range; from the best, if it lowers the residual by more than the
-// screen, Gauss-Newton as for any fit.
+// probed instead along its range and, if the best probe lowers the residual by more than the
+// screen, bracketed there by golden sections; earlier effects then settle by Gauss-Newton.
 std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate& candidate,
                                          const std::vector<std::vector<double>>& columns, const Calibration& calibration,
                                          double screen_fraction, int max_iterations) {
@@ -310,6 +310,7 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     r.subset.push_back(j);
     r.x.push_back((best.values[j] - candidate.parameters[j].none) / candidate.parameters[j].step);
     r.cols.push_back(difference_column(setup, candidate, best.values, j, best.residuals));
+    if (r.cols.back().empty()) r.cols.back().assign(best.residuals.r.size(), 0.0);  // the solver failed: unresolved
     r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
   }
   // the earlier effects, if any, settle with the cap where it is
