@@ -298,10 +298,9 @@ void add_payload(const Model& model, const InstanceDecl& body, const std::vector
   c.where = "in the load " + v + " carries";
   c.per_recording = true;
   c.conditional = true;
-  for (const std::string& r : recordings) {
+  for (const std::string& r : recordings)
     c.parameters.push_back({"m_extra[" + std::filesystem::path(r).filename().string() + "]", "kg", 0.0, -150.0, 500.0, 50.0});
-    c.parameters.back().prior = 150.0;  // two adults and their luggage
-  }
+  set_priors(c, std::vector<double>(recordings.size(), 150.0));  // two adults and their luggage
   c.edit = [v, m, recordings](const std::vector<double>& x) {
     EffectEdit e;
     for (std::size_t k = 0; k < recordings.size(); ++k)

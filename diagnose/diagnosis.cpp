@@ -127,6 +127,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   const Residuals baseline = weighted_residuals(base_runs, sigma);
   const Residuals hold_baseline = weighted_residuals(hold_runs, sigma);
   const double base_energy = simulated_battery_energy(base_runs);
+  std::vector<double> recording_energy;  // each fitting recording's, for conditional effects' shares
+  for (const SimulatedRecording& run : base_runs) recording_energy.push_back(simulated_battery_energy(run));
   EffectSize size;
   size.after_other_effects = !earlier.empty();
   size.coldest_temperature = INFINITY, size.warmest_temperature = -INFINITY;
@@ -214,7 +216,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     size.recording_share_pct.clear();
     if (c.conditional && c.edit)
       for (std::size_t k = 0; k < base_runs.size(); ++k) {
-        const double e = simulated_battery_energy(base_runs[k]);
+        const double e = recording_energy[k];
         size.recording_share_pct.push_back(e != 0.0 ? 100.0 * (simulated_battery_energy(s.fit.runs[k]) - e) / std::abs(e) : 0.0);
       }
     const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));

@@ -18,7 +18,7 @@ namespace {
 // Where a cap with no sensitivity at its value as written is tried: these fractions of the way
 // from that value to the farther bound of its range.
 constexpr double kProbeFractions[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
-constexpr int kGoldenSections = 6;  // each two evaluations; brackets the best probe to 1 % of the range
+constexpr int kGoldenSections = 8;  // one evaluation each; brackets the best probe to 1 % of the range
 
 // Normalised coordinates: x = (value - none)/step.
 struct Box {
@@ -286,17 +286,24 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     if (const double cost = probe(fraction, &values); cost < best_cost)
       best_cost = cost, best_values = values, best_fraction = fraction;
   if (best_values.empty()) return std::nullopt;
+  // Golden sections keep one inner point from the step before: one evaluation per section.
   const double spacing = kProbeFractions[1] - kProbeFractions[0];
   double lo = std::max(0.0, best_fraction - spacing), hi = std::min(1.0, best_fraction + spacing);
   constexpr double kGolden = 0.6180339887498949;
+  std::vector<double> left_values, right_values;
+  double left = hi - kGolden * (hi - lo), right = lo + kGolden * (hi - lo);
+  double left_cost = probe(left, &left_values), right_cost = probe(right, &right_values);
   for (int it = 0; it < kGoldenSections; ++it) {
-    const double left = hi - kGolden * (hi - lo), right = lo + kGolden * (hi - lo);
-    std::vector<double> left_values, right_values;
-    const double left_cost = probe(left, &left_values), right_cost = probe(right, &right_values);
-    if (left_cost < right_cost) hi = right; else lo = left;
-    if (std::min(left_cost, right_cost) < best_cost)
-      best_cost = std::min(left_cost, right_cost), best_values = left_cost < right_cost ? left_values : right_values;
+    if (left_cost < right_cost) {
+      hi = right, right = left, right_cost = left_cost, right_values = left_values;
+      left = hi - kGolden * (hi - lo), left_cost = probe(left, &left_values);
+    } else {
+      lo = left, left = right, left_cost = right_cost, left_values = right_values;
+      right = lo + kGolden * (hi - lo), right_cost = probe(right, &right_values);
+    }
   }
+  for (const auto& [cost, at] : {std::pair{left_cost, &left_values}, std::pair{right_cost, &right_values}})
+    if (cost < best_cost) best_cost = cost, best_values = *at;
   EffectFit best;
   std::optional<Residuals> e = evaluate(setup, candidate, best_values, &best.runs);
   if (!e) return std::nullopt;

@@ -26,10 +26,9 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
   const std::vector<double> before = baseline.rss_by_recording(recordings), after = fit.residuals.rss_by_recording(recordings);
   for (int r = 0; r < recordings; ++r) {
     if (after[r] < before[r]) continue;
-    // A payload fitted per recording may leave a recording that carries none as it was; a
-    // conditional effect inactive on a recording (a heater on a summer trip) may leave it within
-    // the slack the held-out gate allows such a recording.
-    if (candidate.per_recording && !(after[r] > before[r])) continue;
+    // A conditional effect inactive on a recording (a heater on a summer trip, a payload fitted
+    // per recording left at 0 on one that carries none) may leave it within the slack the
+    // held-out gate allows such a recording.
     const bool inactive = r < static_cast<int>(size.recording_share_pct.size()) &&
                           std::abs(size.recording_share_pct[r]) < kGateSettings.inactive_energy_pct;
     if (inactive && after[r] <= before[r] * (1.0 + kGateSettings.inactive_slack_pct / 100.0)) continue;

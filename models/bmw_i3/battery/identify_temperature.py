@@ -20,7 +20,11 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..", "..")
 LEVER = os.path.join(ROOT, "build", "lever")
-RGAS, T_REF = 8.314462618, 298.15
+sys.dont_write_bytecode = True  # leave no __pycache__ beside the tables
+sys.path.insert(0, HERE)
+import make_tables  # noqa: E402  the tables' own constants (through the Volt's script)
+
+RGAS, T_REF = make_tables.volt.GAS_CONSTANT, make_tables.volt.T_REF
 # trip: start SOC and pack temperature (its first samples), as lever diagnose starts it
 TRIPS = {"TripA26": (0.862, 19.0), "TripB30": (0.842, 4.0)}
 
