@@ -288,8 +288,10 @@ void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
 // applied while that recording is simulated and no other. Held-out recordings carry none (their
 // load is unknown), so it passes the held-out gate only as an effect inactive there.
 void add_payload(const Model& model, const InstanceDecl& body, const std::vector<std::string>& recordings,
-                 std::vector<Candidate>& out) {
-  if (recordings.size() < 2) return;  // with one recording a payload is the mass_error
+                 bool held_out, std::vector<Candidate>& out) {
+  // One recording and none held out: a payload is the mass_error. Held out, they differ: the
+  // mass_error claims every trip, the payload this one.
+  if (recordings.size() < 2 && !held_out) return;
   const std::string v = body.name;
   const double m = instance_parameter(model, v, "m");
   Candidate c;
@@ -398,14 +400,14 @@ double instance_parameter(const Model& model, const std::string& instance, const
 
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
                                          const std::vector<std::string>& context,
-                                         const std::vector<std::string>& recordings) {
+                                         const std::vector<std::string>& recordings, bool held_out) {
   std::vector<Candidate> out;
   for (const InstanceDecl& i : model.netlist.components)
     if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, i.name, out);
   for (const InstanceDecl& i : model.netlist.components) {
     const ComponentType& type = type_of(model, i);
     if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
-    if (i.type == "VehicleBody") add_body_effects(model, i, out), add_payload(model, i, recordings, out);
+    if (i.type == "VehicleBody") add_body_effects(model, i, out), add_payload(model, i, recordings, held_out, out);
     if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, out);
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);

@@ -71,11 +71,11 @@ inline const std::string kAmbientChannel = "T_ambient";    // [K]
 // a Constant drives its grade); RegenLimit's cap; an offset on each measured channel that does not
 // start the model (start_from_recording). With the context channels every fitting recording has:
 // the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
-// temperature (ambient_load). With two fitting `recordings` (files as given) or more: a payload
-// of the body fitted per recording.
+// temperature (ambient_load). With two fitting `recordings` (files as given) or more, or one and
+// recordings `held_out`: a payload of the body fitted per recording.
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
                                          const std::vector<std::string>& context = {},
-                                         const std::vector<std::string>& recordings = {});
+                                         const std::vector<std::string>& recordings = {}, bool held_out = false);
 
 // A top-level instance's parameter value in SI, as the netlist sets it.
 double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter);

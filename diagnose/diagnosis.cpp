@@ -139,7 +139,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
 
   std::vector<Candidate> library =
       candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting),
-                        recording_files(fitting));
+                        recording_files(fitting), !holdout.empty());
   // an effect found before is in the model now; the others are fitted together with them
   library.erase(std::remove_if(library.begin(), library.end(),
                                [&](const Candidate& c) {
@@ -352,8 +352,23 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       EffectEdit own;  // what this round added, without the earlier effects
       const EffectEdit all = w.candidate.edit(w.fit.values);
       own.added.assign(all.added.begin() + static_cast<std::ptrdiff_t>(inserted.added.size()), all.added.end());
-      f.energy_J = effect_energy(own, w.fit.runs, base_runs);
-      for (const auto& [file, e] : effect_energy(own, w.hold_runs, hold_runs)) f.energy_J[file] = e;
+      // A parameter change (a payload) has no instance of its own: its energy is the battery
+      // energy it changes against the earlier effects as refitted beside it, not as they stood
+      // before this round (a heater giving back what the payload now explains is not the payload's).
+      std::vector<SimulatedRecording> fit_without = base_runs, hold_without = hold_runs;
+      if (own.added.empty() && !earlier.empty()) {
+        std::vector<FittedEffect> refitted = earlier;
+        for (std::size_t k = 0; k < refitted.size(); ++k) refitted[k].values = winner->earlier_values[k];
+        const EffectEdit earlier_only = inserted_edit(refitted);
+        try {
+          fit_without = fitting.simulate(earlier_only);
+          hold_without = holdout.simulate(earlier_only);
+        } catch (const SolverError&) {
+          fit_without.clear(), hold_without.clear();  // unknown: reported as NaN
+        }
+      }
+      f.energy_J = effect_energy(own, w.fit.runs, fit_without);
+      for (const auto& [file, e] : effect_energy(own, w.hold_runs, hold_without)) f.energy_J[file] = e;
     }
     f.where = w.candidate.where;
     d.found.push_back(std::move(f));

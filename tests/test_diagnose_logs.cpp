@@ -8,6 +8,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/support/run_lever.hpp"
 #include "tests/support/signal_table.hpp"
@@ -132,6 +134,24 @@ void add_voltage_spike(const std::string& log, double time) {
   std::ofstream(log, std::ios::binary) << out;
 }
 
+// lever diagnose on the i3 through the shipped map: `logs` are the --recording and --holdout
+// arguments; the report goes to dir/out.
+lever::test::CliRun diagnose_i3(const ScratchDirectory& dir, const std::vector<std::string>& logs) {
+  std::vector<std::string> arguments = {"diagnose", source_path("models/bmw_i3.toml"), "--map",
+                                        source_path("models/maps/bmw_i3_log.toml")};
+  arguments.insert(arguments.end(), logs.begin(), logs.end());
+  arguments.insert(arguments.end(), {"--report", dir.file("out")});
+  return run_lever(arguments);
+}
+
+// diagnosis.json from the entry of `effect` in its verdicts on, "" when it was not found.
+std::string found_effect(const std::string& json, const std::string& effect) {
+  const std::size_t verdicts = json.find("\"verdicts\": [");
+  if (verdicts == std::string::npos) return "";
+  const std::size_t at = json.find("{\"effect\": \"" + effect + "\"", verdicts);
+  return at == std::string::npos ? "" : json.substr(at);
+}
+
 // Fitted on a winter log (2 C) and held out on a summer one (22 C, above the set point: the
 // heater is off). The heater's power follows the ambient temperature, which only the log's
 // context channel carries: diagnose must name ambient_load, not a constant load (which the summer
@@ -143,8 +163,7 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
   add_voltage_spike(winter.log, 123.4);
   const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
   ASSERT_GT(winter.heater_J, 0.5e6);
-  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
-                              "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
+  const auto run = diagnose_i3(dir, {"--recording", winter.log, "--holdout", summer.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
@@ -169,8 +188,7 @@ TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
   const ScratchDirectory dir;
   const TruthLog winter = make_log(dir, "winter", "udds", 300, {.ambient_c = 2.0});
   const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
-  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
-                              "--recording", winter.log, "--recording", summer.log, "--report", dir.file("out")});
+  const auto run = diagnose_i3(dir, {"--recording", winter.log, "--recording", summer.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
@@ -190,20 +208,16 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   const ScratchDirectory dir;
   const TruthLog winter = make_log(dir, "winter", "udds", 600, {.ambient_c = 2.0, .hill = true});
   const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
-  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
-                              "--recording", winter.log, "--holdout", summer.log, "--report", dir.file("out")});
+  const auto run = diagnose_i3(dir, {"--recording", winter.log, "--holdout", summer.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
-  const std::size_t verdicts = json.find("\"verdicts\": [");
-  ASSERT_NE(verdicts, std::string::npos);
-  const std::size_t heater = json.find("{\"effect\": \"ambient_load\"", verdicts);
-  const std::size_t grade = json.find("{\"effect\": \"grade_profile\"", verdicts);
-  ASSERT_NE(heater, std::string::npos) << run.out;
-  ASSERT_NE(grade, std::string::npos) << run.out;
+  const std::string heater = found_effect(json, "ambient_load"), grade = found_effect(json, "grade_profile");
+  ASSERT_FALSE(heater.empty()) << run.out;
+  ASSERT_FALSE(grade.empty()) << run.out;
   // whichever came first, each as refitted together with the other
-  EXPECT_NEAR(json_number(json.substr(grade), {"parameters", "scale"}), 1.0, 0.15) << run.out;
-  EXPECT_NEAR(json_number(json.substr(heater), {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(json.substr(heater), {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale"}), 1.0, 0.15) << run.out;
+  EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
   const std::string revised = read_file(dir.file("out/model_revised.toml"));
   EXPECT_NE(revised.find("AmbientLoad"), std::string::npos);
   EXPECT_NE(revised.find("ElevationGrade"), std::string::npos);
@@ -219,9 +233,7 @@ TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
   const TruthLog loaded = make_log(dir, "loaded", "udds", 500, {.payload_kg = kPayload});
   const TruthLog empty = make_log(dir, "empty", "us06", 300, {});
   const TruthLog held = make_log(dir, "held", "hwfet", 300, {});
-  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
-                              "--recording", loaded.log, "--recording", empty.log, "--holdout", held.log, "--report",
-                              dir.file("out")});
+  const auto run = diagnose_i3(dir, {"--recording", loaded.log, "--recording", empty.log, "--holdout", held.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   ASSERT_NE(json.find("\"verdict\": {\"effect\": \"payload\""), std::string::npos) << run.out;
@@ -234,6 +246,31 @@ TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
   EXPECT_EQ(revised.find("\nm = "), std::string::npos) << revised;
 }
 
+// A winter trip that also carried 120 kg (the dataset's winter trips carried 60-160 kg), fitted
+// alone with a summer trip held out that carried none. The shared mass_error would claim the
+// summer car too and the held-out log refutes it; the payload of this trip alone is what the data
+// ask for. Without it the heater takes the payload's energy (161 W/K against 150).
+TEST(DiagnoseLogs, APayloadOnTheOneFittedTripIsFoundBesideItsHeater) {
+  const ScratchDirectory dir;
+  constexpr double kPayload = 120.0;
+  const TruthLog winter = make_log(dir, "winter", "udds", 600, {.ambient_c = 2.0, .payload_kg = kPayload});
+  const TruthLog summer = make_log(dir, "summer", "hwfet", 300, {});
+  const auto run = diagnose_i3(dir, {"--recording", winter.log, "--holdout", summer.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  const std::string heater = found_effect(json, "ambient_load"), payload = found_effect(json, "payload");
+  ASSERT_FALSE(heater.empty()) << run.out;
+  ASSERT_FALSE(payload.empty()) << run.out;
+  EXPECT_NEAR(json_number(payload, {"parameters", "m_extra[winter.csv]"}), kPayload, 0.15 * kPayload) << run.out;
+  EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.05 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.05 * winter.heater_J);
+  EXPECT_TRUE(found_effect(json, "mass_error").empty()) << run.out;
+  // what the payload itself costs: more rolling resistance and more loss, so more energy (not
+  // what the heater gave back when refitted beside it)
+  EXPECT_GT(json_number(payload, {"energy_J", "winter.csv"}), 0.0) << run.out;
+  EXPECT_NEAR(json_number(payload, {"energy_J", "summer.csv"}), 0.0, 1.0) << "the held-out car carries none";
+}
+
 // A regeneration cap below the motor's own limit: 600 N*m at the axle, 0.13 g of braking for the
 // i3 (the real trips' lift-off regeneration stops near 840 N*m, 87 N*m at the motor). The model's
 // cap, at the motor's limit, binds in no braking the model asks for, so its sensitivity there is
@@ -244,8 +281,7 @@ TEST(DiagnoseLogs, ARegenerationCapTheModelNeverReachesIsFoundByProbing) {
   constexpr double kCap = 600.0;
   const TruthLog city = make_log(dir, "us06", "us06", 500, {.regen_cap = kCap});
   const TruthLog held = make_log(dir, "udds", "udds", 300, {.regen_cap = kCap});
-  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", source_path("models/maps/bmw_i3_log.toml"),
-                              "--recording", city.log, "--holdout", held.log, "--report", dir.file("out")});
+  const auto run = diagnose_i3(dir, {"--recording", city.log, "--holdout", held.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   ASSERT_NE(json.find("\"verdict\": {\"effect\": \"regen_limit\""), std::string::npos) << run.out;
