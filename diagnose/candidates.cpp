@@ -256,10 +256,27 @@ void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<
   }
 }
 
+// The regeneration the controller asks of the motors: a torque cap, and a power cap above the
+// speed where the two meet (a pack that takes less charging power when cold). Set at the motor's
+// and the pack's own limits (the i3), neither binds in any braking the model asks for.
 void add_regen_limit(const Model& model, const InstanceDecl& limit, std::vector<Candidate>& out) {
-  Candidate c = scaled_parameter(model, "regen_limit", limit.name, "tau_abs", "N*m", limit.name + "'s regeneration cap",
-                                 0.05, 1.5, 0.1, 0.4);
-  c.probe_cap = true;  // set at the motor's own limit (the i3), it binds in no braking the model asks for
+  Candidate c;
+  c.effect = "regen_limit";
+  c.component = limit.name;
+  c.where = limit.name + "'s regeneration cap";
+  const std::string name = limit.name;
+  const double tau = instance_parameter(model, name, "tau_abs"), power = instance_parameter(model, name, "P_max");
+  c.parameters = {{"tau_abs", "N*m", tau, 0.05 * tau, 1.5 * tau, 0.1 * tau, true},
+                  {"P_max", "W", power, 0.05 * power, 1.5 * power, 0.1 * power, true}};
+  set_priors(c, {0.4 * tau, 0.4 * power});
+  for (FreeParameter& p : c.parameters) p.cap = true;
+  c.edit = [name](const std::vector<double>& x) {
+    EffectEdit e;
+    e.changed.push_back({name, "tau_abs", x[0], "lever diagnose: regen_limit"});
+    e.changed.push_back({name, "P_max", x[1], ""});
+    return e;
+  };
+  c.immaterial = relative_change({tau, power});
   out.push_back(std::move(c));
 }
 

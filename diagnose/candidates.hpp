@@ -19,10 +19,12 @@ struct FreeParameter {
   double lower = 0.0, upper = 0.0;  // physical range (the prior); a fit pinned at a bound other than `none` fails
   double step = 1.0;      // finite-difference step and the fit's scale: about the size of a typical
                           // effect, so the simulations' own scatter stays small beside what it moves
-  bool calibrates = false;
-  double prior = 0.0;       // width of the physical prior, a normal about `none` (0: flat); ranks
-                            // effects the data cannot tell apart by how typical their values are  // one of the model's own parameters: every candidate is judged against
+  bool calibrates = false;  // one of the model's own parameters: every candidate is judged against
                             // the model with these moved within kParameterTolerance (Calibration)
+  double prior = 0.0;       // width of the physical prior, a normal about `none` (0: flat); ranks
+                            // effects the data cannot tell apart by how typical their values are
+  bool cap = false;         // a limit that may bind nowhere as written: when none of the effect's
+                            // caps binds, they are probed along their ranges (effect_fit.cpp)
 };
 
 // The model's own parameters are trusted to this fraction (mass, road load, capacity, resistance,
@@ -51,7 +53,6 @@ struct Candidate {
   bool switching_thresholds = false;  // parameters 1 and 2 are thresholds found on a grid (thermostatic_load)
   bool conditional = false;           // acts only in some conditions (a temperature): may be inactive held out
   bool per_recording = false;         // one parameter per fitting recording (payload), none on the others
-  bool probe_cap = false;             // parameter 0 is a cap that may bind nowhere as written: probed along its range
   std::string where;                  // plain words: where it goes ("on mgb's shaft")
 };
 

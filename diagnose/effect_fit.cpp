@@ -237,10 +237,12 @@ void finish(const Candidate& candidate, const Refinement& r, const Calibration& 
   fit.calibrated = shifted(fit.residuals, jointly_calibrated(fit.residuals.r, pointers, r.lo, r.hi, r.x, calibration));
 }
 
-// A cap that binds nowhere at its value as written (a regeneration limit above every braking
-// the model asks for) has no sensitivity there, and the linear step cannot leave it. It is
-// probed instead along its range and, if the best probe lowers the residual by more than the
-// screen, bracketed there by golden sections; earlier effects then settle by Gauss-Newton.
+// Caps that bind nowhere at their values as written (a regeneration limit above every braking
+// the model asks for) have no sensitivity there, and the linear step cannot leave them. They are
+// probed instead along their ranges and bracketed by golden sections, the best first, while a
+// cap lowers the residual by more than the screen. Earlier effects take their linear step at
+// every probe; with them, or with a second cap, the moved parameters then settle together by
+// Gauss-Newton.
 std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate& candidate,
                                          const std::vector<std::vector<double>>& columns, const Calibration& calibration,
                                          double screen_fraction, int max_iterations) {
@@ -249,25 +251,36 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     for (double x : column) sum += x * x;
     return sum > 1e-9 * setup.baseline.rss();
   };
-  if (!columns.front().empty() && moves(columns.front())) return std::nullopt;  // it binds somewhere: the usual fit
-  const FreeParameter& p = candidate.parameters.front();
+  // the caps (any that binds somewhere: the usual fit), and in a later round the earlier
+  // effects' parameters that move the residual, from their fitted values (their `none`)
+  std::vector<int> caps, others;
+  for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
+    const bool live = !columns[j].empty() && moves(columns[j]);
+    if (candidate.parameters[j].cap) {
+      if (live) return std::nullopt;
+      caps.push_back(static_cast<int>(j));
+    } else if (live) {
+      others.push_back(static_cast<int>(j));
+    }
+  }
+  if (caps.empty()) return std::nullopt;
   const Box box = box_of(candidate);
   std::vector<double> start;
   for (const FreeParameter& q : candidate.parameters) start.push_back(q.none);
-  // the cap, and in a later round the earlier effects' parameters that move the residual, from
-  // their fitted values (their `none`)
-  std::vector<int> others;
-  for (std::size_t j = 1; j < candidate.parameters.size(); ++j)
-    if (!columns[j].empty() && moves(columns[j])) others.push_back(static_cast<int>(j));
   std::vector<const std::vector<double>*> other_columns;
   std::vector<double> other_lo, other_hi;
   for (int j : others) other_columns.push_back(&columns[j]), other_lo.push_back(box.lo[j]), other_hi.push_back(box.hi[j]);
-  // A cap's value with the others' linear step on its residual (an earlier heater gives back
+  const double screen = screen_fraction * setup.baseline.rss();
+  std::vector<double> best_values = start;
+  double best_cost = setup.baseline.rss();
+  // A cap at `fraction` of the way from its value as written to the farther bound of its range,
+  // the rest at `from`, with the others' linear step on its residual (an earlier heater gives back
   // what a cap now explains): the cost of that step and all the values.
-  const double far = std::abs(p.upper - p.none) > std::abs(p.lower - p.none) ? p.upper : p.lower;
-  const auto probe = [&](double fraction, std::vector<double>* values) -> double {
-    *values = start;
-    (*values)[0] = p.none + fraction * (far - p.none);
+  const auto probe = [&](int cap, const std::vector<double>& from, double fraction, std::vector<double>* values) -> double {
+    const FreeParameter& p = candidate.parameters[cap];
+    const double far = std::abs(p.upper - p.none) > std::abs(p.lower - p.none) ? p.upper : p.lower;
+    *values = from;
+    (*values)[cap] = p.none + fraction * (far - p.none);
     std::optional<Residuals> e = evaluate(setup, candidate, *values, nullptr);
     if (!e) return INFINITY;
     if (others.empty()) return e->rss();
@@ -278,39 +291,56 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     }
     return ls.cost;
   };
-  // along the range, then golden sections between the best probe's neighbours: a cap's residual
-  // has a kink where it starts to bind, which differences across it would misjudge
-  std::vector<double> best_values, values;
-  double best_cost = (1.0 - screen_fraction) * setup.baseline.rss(), best_fraction = 0.0;
-  for (double fraction : kProbeFractions)
-    if (const double cost = probe(fraction, &values); cost < best_cost)
-      best_cost = cost, best_values = values, best_fraction = fraction;
-  if (best_values.empty()) return std::nullopt;
-  // Golden sections keep one inner point from the step before: one evaluation per section.
-  const double spacing = kProbeFractions[1] - kProbeFractions[0];
-  double lo = std::max(0.0, best_fraction - spacing), hi = std::min(1.0, best_fraction + spacing);
-  constexpr double kGolden = 0.6180339887498949;
-  std::vector<double> left_values, right_values;
-  double left = hi - kGolden * (hi - lo), right = lo + kGolden * (hi - lo);
-  double left_cost = probe(left, &left_values), right_cost = probe(right, &right_values);
-  for (int it = 0; it < kGoldenSections; ++it) {
-    if (left_cost < right_cost) {
-      hi = right, right = left, right_cost = left_cost, right_values = left_values;
-      left = hi - kGolden * (hi - lo), left_cost = probe(left, &left_values);
-    } else {
-      lo = left, left = right, left_cost = right_cost, left_values = right_values;
-      right = lo + kGolden * (hi - lo), right_cost = probe(right, &right_values);
+  struct Probed {
+    int cap = -1;
+    double fraction = 0.0, cost = INFINITY;
+    std::vector<double> values;  // empty: no probe beat the ceiling
+  };
+  // Best first: every cap still as written is probed along its range from where the others were
+  // left, and the one whose best probe lowers the residual most (by more than the screen) moves,
+  // bracketed by golden sections between that probe's neighbours (a cap's residual has a kink
+  // where it starts to bind, which differences across it would misjudge). A torque cap moved
+  // first regardless would stand in for a power cap, and the power cap could not take it back.
+  std::vector<int> moved;
+  while (moved.size() < caps.size()) {
+    Probed best{-1, 0.0, best_cost - screen, {}};
+    std::vector<double> values;
+    for (int cap : caps) {
+      if (std::find(moved.begin(), moved.end(), cap) != moved.end()) continue;
+      for (double fraction : kProbeFractions)
+        if (const double cost = probe(cap, best_values, fraction, &values); cost < best.cost) best = {cap, fraction, cost, values};
     }
+    if (best.values.empty()) break;
+    // Golden sections keep one inner point from the step before: one evaluation per section.
+    const std::vector<double> from = best_values;
+    const double spacing = kProbeFractions[1] - kProbeFractions[0];
+    double lo = std::max(0.0, best.fraction - spacing), hi = std::min(1.0, best.fraction + spacing);
+    constexpr double kGolden = 0.6180339887498949;
+    std::vector<double> left_values, right_values;
+    double left = hi - kGolden * (hi - lo), right = lo + kGolden * (hi - lo);
+    double left_cost = probe(best.cap, from, left, &left_values), right_cost = probe(best.cap, from, right, &right_values);
+    for (int it = 0; it < kGoldenSections; ++it) {
+      if (left_cost < right_cost) {
+        hi = right, right = left, right_cost = left_cost, right_values = left_values;
+        left = hi - kGolden * (hi - lo), left_cost = probe(best.cap, from, left, &left_values);
+      } else {
+        lo = left, left = right, left_cost = right_cost, left_values = right_values;
+        right = lo + kGolden * (hi - lo), right_cost = probe(best.cap, from, right, &right_values);
+      }
+    }
+    for (const auto& [cost, at] : {std::pair{left_cost, &left_values}, std::pair{right_cost, &right_values}})
+      if (cost < best.cost) best.cost = cost, best.values = *at;
+    best_cost = best.cost, best_values = std::move(best.values);
+    moved.push_back(best.cap);
   }
-  for (const auto& [cost, at] : {std::pair{left_cost, &left_values}, std::pair{right_cost, &right_values}})
-    if (cost < best_cost) best_cost = cost, best_values = *at;
+  if (moved.empty()) return std::nullopt;
   EffectFit best;
   std::optional<Residuals> e = evaluate(setup, candidate, best_values, &best.runs);
   if (!e) return std::nullopt;
   best.values = best_values, best.residuals = std::move(*e), best.start = start;
   best.active.assign(candidate.parameters.size(), false);
   Refinement r;
-  std::vector<int> subset = {0};
+  std::vector<int> subset = moved;
   subset.insert(subset.end(), others.begin(), others.end());
   for (int j : subset) {
     best.active[j] = true;
@@ -320,8 +350,9 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     if (r.cols.back().empty()) r.cols.back().assign(best.residuals.r.size(), 0.0);  // the solver failed: unresolved
     r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
   }
-  // the earlier effects, if any, settle with the cap where it is
-  if (!others.empty()) refine(setup, candidate, start, r, best, -INFINITY, 1.0, true, max_iterations);
+  // a cap alone stays where the sections left it; with the earlier effects or a second cap,
+  // all of them settle together
+  if (subset.size() > 1) refine(setup, candidate, start, r, best, -INFINITY, 1.0, true, max_iterations);
   finish(candidate, r, calibration, best);
   return best;
 }
@@ -331,7 +362,7 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
 EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const std::vector<std::vector<double>>& columns,
                      std::vector<double> start, const Calibration& calibration, const Residuals& calibrated_baseline,
                      double screen_fraction, int max_iterations) {
-  if (candidate.probe_cap)
+  if (std::any_of(candidate.parameters.begin(), candidate.parameters.end(), [](const FreeParameter& p) { return p.cap; }))
     if (std::optional<EffectFit> probed = fit_from_probes(setup, candidate, columns, calibration, screen_fraction, max_iterations))
       return *probed;
   const Box box = box_of(candidate);

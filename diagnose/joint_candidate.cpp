@@ -25,6 +25,7 @@ Candidate refitting_earlier(const Candidate& c, const std::vector<FittedEffect>&
       p.none = f.values[j];
       p.prior = 0.0;
       p.calibrates = false;
+      p.cap = false;  // it binds where it was fitted, or was left as written: Gauss-Newton settles it
       joint.parameters.push_back(p);
     }
   const std::size_t own = c.parameters.size();

@@ -37,6 +37,7 @@ struct Truth {
   bool hill = false;           // on the road of hill_elevation (ElevationGrade reading it as a table)
   double payload_kg = 0.0;     // on top of the EPA test weight
   double regen_cap = 0.0;      // [N*m] RegenLimit's tau_abs at the axle (0: the model's own)
+  double regen_power = 0.0;    // [W] RegenLimit's P_max at the wheels (0: the model's own)
 };
 
 // The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
@@ -62,7 +63,9 @@ std::string write_truth(const ScratchDirectory& dir, const Truth& truth, const S
       << "[components.battery]\nT_start = \"" << ambient_c << " C\"\nT_amb = \"" << ambient_c << " C\"\n"
       << "SOC_start = 0.8\n\n"
       << "[components.body]\nm = \"" << 1417.5 + truth.payload_kg << " kg\"\n\n"
-      << (truth.regen_cap > 0 ? "[components.regen_limit]\ntau_abs = \"" + std::to_string(truth.regen_cap) + " N*m\"\n\n" : "")
+      << (truth.regen_cap > 0 || truth.regen_power > 0 ? "[components.regen_limit]\n" : "")
+      << (truth.regen_cap > 0 ? "tau_abs = \"" + std::to_string(truth.regen_cap) + " N*m\"\n" : "")
+      << (truth.regen_power > 0 ? "P_max = \"" + std::to_string(truth.regen_power) + " W\"\n" : "") << "\n"
       << "[connections]\nheater_T = [\"ambient.y\", \"heater.T\"]\n"
       << "heater_p = [\"battery.p\", \"heater.p\"]\nheater_n = [\"battery.n\", \"heater.n\"]\n"
       << (hill ? "road_grade = [\"road.y\", \"body.grade\"]\nroad_v = [\"body.speed\", \"road.v\"]\n" : "");
@@ -271,21 +274,46 @@ TEST(DiagnoseLogs, APayloadOnTheOneFittedTripIsFoundBesideItsHeater) {
   EXPECT_NEAR(json_number(payload, {"energy_J", "summer.csv"}), 0.0, 1.0) << "the held-out car carries none";
 }
 
+// The i3 with `truth`'s regeneration caps, fitted on a 500 s US06 and held out on a 300 s UDDS,
+// whose hardest stops (1.5 m/s^2) reach the caps too; diagnosis.json into `json`.
+lever::test::CliRun diagnose_regeneration(const ScratchDirectory& dir, const Truth& truth, std::string& json) {
+  const TruthLog city = make_log(dir, "us06", "us06", 500, truth);
+  const TruthLog held = make_log(dir, "udds", "udds", 300, truth);
+  auto run = diagnose_i3(dir, {"--recording", city.log, "--holdout", held.log});
+  if (run.exit_code == 0) json = read_file(dir.file("out/diagnosis.json"));
+  return run;
+}
+
 // A regeneration cap below the motor's own limit: 600 N*m at the axle, 0.13 g of braking for the
 // i3 (the real trips' lift-off regeneration stops near 840 N*m, 87 N*m at the motor). The model's
 // cap, at the motor's limit, binds in no braking the model asks for, so its sensitivity there is
-// zero and the linear step cannot leave it; diagnose probes it along its range instead. Fitted on
-// the US06, held out on the UDDS, whose hardest stops (1.5 m/s^2) reach the cap too.
+// zero and the linear step cannot leave it; diagnose probes it along its range instead.
 TEST(DiagnoseLogs, ARegenerationCapTheModelNeverReachesIsFoundByProbing) {
   const ScratchDirectory dir;
   constexpr double kCap = 600.0;
-  const TruthLog city = make_log(dir, "us06", "us06", 500, {.regen_cap = kCap});
-  const TruthLog held = make_log(dir, "udds", "udds", 300, {.regen_cap = kCap});
-  const auto run = diagnose_i3(dir, {"--recording", city.log, "--holdout", held.log});
+  std::string json;
+  const auto run = diagnose_regeneration(dir, {.regen_cap = kCap}, json);
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
-  const std::string json = read_file(dir.file("out/diagnosis.json"));
   ASSERT_NE(json.find("\"verdict\": {\"effect\": \"regen_limit\""), std::string::npos) << run.out;
   EXPECT_NEAR(json_number(json, {"verdict", "parameters", "tau_abs"}), kCap, 0.1 * kCap) << run.out;
+}
+
+// A pack that takes less charging power than the model's: the regeneration capped at 20 kW at the
+// wheels at any speed, as the winter trip's 18.5 kW into the pack at 4 C (bench/README.md). The
+// torque cap stays the motor's own. Neither cap binds in the model as written, so both are probed;
+// the torque cap's probes do not pass the screen, the power cap's do.
+TEST(DiagnoseLogs, ARegenerationPowerCapIsFoundByProbing) {
+  const ScratchDirectory dir;
+  constexpr double kPower = 20e3;
+  std::string json;
+  const auto run = diagnose_regeneration(dir, {.regen_power = kPower}, json);
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  ASSERT_NE(json.find("\"verdict\": {\"effect\": \"regen_limit\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(json, {"verdict", "parameters", "P_max"}), kPower, 0.1 * kPower) << run.out;
+  // the torque cap is the truth's, the motor's own limit at the axle: left as written
+  EXPECT_DOUBLE_EQ(json_number(json, {"verdict", "parameters", "tau_abs"}), 250 * 9.665) << run.out;
+  // and nothing else stands in for a cap half fitted (a loss level, with the torque cap probed first)
+  EXPECT_NE(run.out.find("after 1 effect:"), std::string::npos) << run.out;
 }
 
 }  // namespace
