@@ -69,8 +69,9 @@ inline const std::string kAmbientChannel = "T_ambient";    // [K]
 // Every candidate the netlist's structure allows, from the instances' types: a drag on each
 // MotorGenerator's shaft; loads across each BatteryPack's terminals (thermostatic on its
 // temperature output), its resistance and capacity; VehicleBody's mass, road load and grade (when
-// a Constant drives its grade); RegenLimit's cap; an offset on each measured channel that does not
-// start the model (start_from_recording). With the context channels every fitting recording has:
+// a Constant drives its grade); RegenLimit's torque and power caps; an offset on each measured
+// channel that does not start the model (start_from_recording). With the context channels every
+// fitting recording has:
 // the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
 // temperature (ambient_load). With two fitting `recordings` (files as given) or more, or one and
 // recordings `held_out`: a payload of the body fitted per recording.
