@@ -51,7 +51,7 @@ std::vector<std::string> recording_files(const RecordingSet& set) {
 }
 
 // The energy an inserted effect draws or dissipates over each recording: the integral of the
-// power its own instances draw (P_elec, P_loss), else the battery energy it changes.
+// power its own instances draw (P_elec, P_loss), else the battery energy it changes (simulated_battery_energy).
 std::map<std::string, double> effect_energy(const EffectEdit& own, const std::vector<SimulatedRecording>& with,
                                             const std::vector<SimulatedRecording>& without) {
   std::map<std::string, double> out;
@@ -65,15 +65,30 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
           drawn = drawn.value_or(0.0) + integral(p->second);
           break;
         }
-    if (!drawn && r < without.size()) {
-      const auto p_with = run.context.find(run.roles.battery_P());
-      const auto p_without = without[r].context.find(without[r].roles.battery_P());
-      if (p_with != run.context.end() && p_without != without[r].context.end())
-        drawn = integral(p_with->second) - integral(p_without->second);
-    }
+    if (!drawn && r < without.size()) drawn = simulated_battery_energy(run) - simulated_battery_energy(without[r]);
     out[std::filesystem::path(run.path).filename().string()] = drawn.value_or(NAN);
   }
   return out;
+}
+
+// The held-out gain, %, over the channels the effect moves on the fitting recordings (its
+// weighted residual there changes by more than kMovedChannel): at a shaft as recorded a payload
+// moves the torque alone, and the pack's channels, which it cannot change, would only dilute it.
+constexpr double kMovedChannel = 0.01;
+double held_out_gain_pct(const Residuals& fit_before, const Residuals& fit_after, const Residuals& hold_before,
+                         const Residuals& hold_after) {
+  const std::vector<double> b = fit_before.rss_by_channel(), a = fit_after.rss_by_channel();
+  std::vector<std::string> moved;
+  for (std::size_t c = 0; c < fit_before.channels.size() && c < fit_after.channels.size(); ++c)
+    if (std::abs(a[c] - b[c]) > kMovedChannel * std::max(b[c], 1e-300)) moved.push_back(fit_before.channels[c]);
+  const auto sum = [&](const Residuals& r) {
+    const std::vector<double> by = r.rss_by_channel();
+    double s = 0.0;
+    for (std::size_t c = 0; c < r.channels.size(); ++c)
+      if (moved.empty() || std::find(moved.begin(), moved.end(), r.channels[c]) != moved.end()) s += by[c];
+    return s;
+  };
+  return 100.0 * (1.0 - sum(hold_after) / std::max(sum(hold_before), 1e-300));
 }
 
 // What a round's winner leaves for the next: itself as fitted, and the earlier effects refitted with it.
@@ -267,7 +282,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       s.hold_runs = hold_runs;
     }
     const Residuals after = weighted_residuals(s.hold_runs, sigma, c.channel, offset);
-    r.holdout_gain_pct = 100.0 * (1.0 - after.rss() / std::max(hold_baseline.rss(), 1e-300));
+    r.holdout_gain_pct = held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after);
     const HoldoutFigures before_f = figures(hold_runs), after_f = figures(s.hold_runs, c.channel, offset);
     const double hold_energy = simulated_battery_energy(hold_runs);
     const double inactive_share = c.conditional && hold_energy != 0.0

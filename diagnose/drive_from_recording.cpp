@@ -90,8 +90,9 @@ void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
     if (!type || !type->find_parameter("channel") || !type->find_parameter("file")) continue;
     const std::string channel = text_parameter(instance, *type, "channel");
     const RecordingColumn* column = recording_.find_context(channel);
+    std::string where = recording_.file + " context channel " + channel;
+    if (!column && (column = recording_.find(channel))) where = recording_.file + " column " + channel;
     if (!column) continue;
-    const std::string where = recording_.file + " context channel " + channel;
     point_at_table(instance, *column, where);
     if (type->find_parameter("bound")) instance.parameters["bound"] = generated_value(1.0, where);
   }

@@ -23,9 +23,10 @@ class RecordingDrive {
   void apply(Netlist& netlist, const Library& library);
   // Points every top-level DriveCycle whose output the recording holds at a temporary CSV of that column.
   void drive_inputs(Netlist& netlist, const Library& library);
-  // Points every top-level instance that reads a recorded context channel (a text parameter
-  // `channel` naming one of the recording's context channels, and a `file` table: RecordedSignal,
-  // ElevationGrade) at a temporary CSV of that channel, and sets its `bound` to 1 if it has one.
+  // Points every top-level instance that reads a recorded channel (a text parameter `channel`
+  // naming one of the recording's context channels, else one of its columns, and a `file` table:
+  // RecordedSignal, ElevationGrade, RecordedShaftTorque) at a temporary CSV of that channel, and
+  // sets its `bound` to 1 if it has one.
   // Called last, after any candidate effect has added its instances.
   void bind_context(Netlist& netlist, const Library& library);
   // Sets the stop time to the recording's last time (InputError when that is not after the start).

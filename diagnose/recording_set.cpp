@@ -95,7 +95,10 @@ double time_integral(const std::vector<double>& time, const std::vector<double>&
 
 double simulated_battery_energy(const SimulatedRecording& run) {
   const auto p = run.context.find(run.roles.battery_P());
-  return p == run.context.end() ? 0.0 : time_integral(run.recording.time, p->second);
+  double e = p == run.context.end() ? 0.0 : time_integral(run.recording.time, p->second);
+  for (const std::string& shaft : run.recorded_shafts)
+    if (auto gap = run.context.find(shaft + ".P_gap"); gap != run.context.end()) e += time_integral(run.recording.time, gap->second);
+  return e;
 }
 
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs) {

@@ -64,7 +64,9 @@ Residuals weighted_residuals(const std::vector<SimulatedRecording>& runs, const 
 // The integral of `values` over `time` (trapezoids).
 double time_integral(const std::vector<double>& time, const std::vector<double>& values);
 
-// The battery energy each run's model draws, integral of battery.P over the recording (0 without one).
+// The battery energy each run's model asks for: the integral of battery.P over the recording (0
+// without one), plus, at a shaft split as recorded, the work the drive line asked beyond the
+// recorded torque (P_gap): what a mechanical effect (a payload, a hill) changes there.
 double simulated_battery_energy(const SimulatedRecording& run);
 double simulated_battery_energy(const std::vector<SimulatedRecording>& runs);
 

@@ -1,9 +1,11 @@
 #include "diagnose/simulated_recording.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include "core/model.hpp"
 #include "diagnose/drive_from_recording.hpp"
+#include "diagnose/shaft_from_recording.hpp"
 #include "diagnose/signal_error.hpp"
 #include "diagnose/start_from_recording.hpp"
 #include "solvers/simulator.hpp"
@@ -36,6 +38,7 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
   out.recording = recording;
   const Recording& rec = out.recording;
   RecordingDrive drive(rec);
+  std::map<std::string, std::string> compared_as;  // measured column -> the variable it is compared with
   auto model = load_model(model_path, {}, [&](Netlist& n, const Library& l) {
     drive.apply(n, l);
     // Fits difference simulations: at the Volt's 1e-4 a 3 % capacity change moves the SOC less
@@ -43,11 +46,13 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
     n.settings.rtol = std::min(n.settings.rtol, kDiagnoseRtol);
     out.started = start_from_recording(rec, n, l);
     if (edit) edit(n, l);
+    compared_as = shaft_from_recording(n, l, rec);
     drive.bind_context(n, l);
   });
   const auto observable = model->observable_variables();
   check_against_model(rec, model->system, observable);
   out.driven.assign(drive.driven().begin(), drive.driven().end());
+  for (const auto& [column, variable] : compared_as) out.recorded_shafts.push_back(variable.substr(0, variable.find('.')));
 
   // A log column that drives an input is no measurement of the model, under any other name the
   // map gives it too (the i3 log's speed is the driver's target and would be body.v): its residual
@@ -65,7 +70,8 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
   for (const RecordingColumn& c : rec.columns) {
     if (drives_it(c.name)) continue;
     out.measured.push_back(c.name);
-    outputs.push_back(model->system.find(c.name));
+    const auto as = compared_as.find(c.name);
+    outputs.push_back(model->system.find(as == compared_as.end() ? c.name : as->second));
   }
   out.roles = model_roles(*model);
   std::vector<std::string> context_found;

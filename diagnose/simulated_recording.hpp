@@ -22,6 +22,7 @@ struct SimulatedRecording {
   std::shared_ptr<const Model> model;           // its structure: where a mismatch sits (mismatch_component)
   std::vector<std::string> started;             // start parameters taken from the recording (start_from_recording)
   ModelRoles roles;                             // the pack and the body, by type
+  std::vector<std::string> recorded_shafts;     // RecordedShaftTorque instances (shaft_from_recording.hpp)
 };
 
 // Reads the recording, loads the netlist driven by it, simulates to the recording's end and samples
@@ -30,7 +31,9 @@ struct SimulatedRecording {
 // a residual with). Bad recordings and netlists: InputError; solver failure: SolverError.
 // The recording's measured states start the model (start_from_recording), its relative tolerance
 // is at most 1e-5 (finite differences of simulations need it). `edit` changes the
-// netlist further before it is built (a candidate effect of diagnose, inserted).
+// netlist further before it is built (a candidate effect of diagnose, inserted). A machine whose
+// torque the recording measures is then split at its shaft (shaft_from_recording.hpp): its
+// measured torque is compared with the torque the model asked for.
 SimulatedRecording simulate_recording(const std::string& model_path, const std::string& recording_path);
 SimulatedRecording simulate_recording(const std::string& model_path, const Recording& recording,
                                       const NetlistEdit& edit = {});

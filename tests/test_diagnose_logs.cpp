@@ -147,12 +147,13 @@ lever::test::CliRun diagnose_i3(const ScratchDirectory& dir, const std::vector<s
   return run_lever(arguments);
 }
 
-// diagnosis.json from the entry of `effect` in its verdicts on, "" when it was not found.
+// diagnosis.json from the entry of `effect` in its verdicts on, "" when it was not found there
+// (the candidates of the last round, listed after the verdicts, do not count).
 std::string found_effect(const std::string& json, const std::string& effect) {
   const std::size_t verdicts = json.find("\"verdicts\": [");
   if (verdicts == std::string::npos) return "";
   const std::size_t at = json.find("{\"effect\": \"" + effect + "\"", verdicts);
-  return at == std::string::npos ? "" : json.substr(at);
+  return at == std::string::npos || at > json.find("\"remaining\": ", verdicts) ? "" : json.substr(at);
 }
 
 // Fitted on a winter log (2 C) and held out on a summer one (22 C, above the set point: the
@@ -249,11 +250,33 @@ TEST(DiagnoseLogs, APayloadCarriedOnOneTripIsFittedPerRecording) {
   EXPECT_EQ(revised.find("\nm = "), std::string::npos) << revised;
 }
 
+// The shaft as recorded: the log measures the motor torque, so the pack is driven by it. A hill
+// the model lacks then moves no battery energy (energy is conserved across the split: the pack
+// draws what the truth's did for the truth's torque and speed), and shows in the torque the
+// model asked for instead, against the recorded torque.
+TEST(DiagnoseLogs, AHillTheModelLacksShowsInTheTorqueAndNotInThePack) {
+  const ScratchDirectory dir;
+  const TruthLog hilly = make_log(dir, "hilly", "udds", 400, {.hill = true});
+  const TruthLog flat = make_log(dir, "flat", "udds", 400, {});
+  const auto run = diagnose_i3(dir, {"--recording", hilly.log, "--holdout", flat.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  const double hill_torque = json_number(json, {"baseline", "hilly.csv", "signals", "motor.tau", "rmse"});
+  const double flat_torque = json_number(json, {"holdout", "before", "nrmse", "motor.tau"});
+  EXPECT_LT(std::abs(json_number(json, {"baseline", "hilly.csv", "battery_energy_error_pct"})), 0.2) << run.out;
+  EXPECT_GT(hill_torque, 5.0) << run.out;  // 30 m over 500 m of road: about 4 % grade, 20 N*m at the motor
+  EXPECT_LT(flat_torque, 0.01) << run.out;
+  EXPECT_NE(run.out.find("grade_profile"), std::string::npos) << run.out;
+}
+
 // A winter trip that also carried 120 kg (the dataset's winter trips carried 60-160 kg), fitted
-// alone with a summer trip held out that carried none. The shared mass_error would claim the
-// summer car too and the held-out log refutes it; the payload of this trip alone is what the data
-// ask for. Without it the heater takes the payload's energy (161 W/K against 150).
-TEST(DiagnoseLogs, APayloadOnTheOneFittedTripIsFoundBesideItsHeater) {
+// alone with a summer trip held out that carried none. The log measures the motor torque, so the
+// pack is driven by the shaft as recorded: the heater is fitted from the electrical channels and
+// takes none of the payload's energy (before the split it took 161 W/K against 150). The payload
+// itself now shows in the torque alone, and 120 kg over 600 s of UDDS is below what that proves
+// beyond the model's 5 % mass tolerance (delta BIC about -1.5): the 200 kg test above finds one.
+// The shared mass_error, which would load the summer car too, is not named.
+TEST(DiagnoseLogs, AHeaterBesideAPayloadTakesNoneOfItsEnergy) {
   const ScratchDirectory dir;
   constexpr double kPayload = 120.0;
   const TruthLog winter = make_log(dir, "winter", "udds", 600, {.ambient_c = 2.0, .payload_kg = kPayload});
@@ -261,17 +284,11 @@ TEST(DiagnoseLogs, APayloadOnTheOneFittedTripIsFoundBesideItsHeater) {
   const auto run = diagnose_i3(dir, {"--recording", winter.log, "--holdout", summer.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
-  const std::string heater = found_effect(json, "ambient_load"), payload = found_effect(json, "payload");
+  const std::string heater = found_effect(json, "ambient_load");
   ASSERT_FALSE(heater.empty()) << run.out;
-  ASSERT_FALSE(payload.empty()) << run.out;
-  EXPECT_NEAR(json_number(payload, {"parameters", "m_extra[winter.csv]"}), kPayload, 0.15 * kPayload) << run.out;
-  EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.05 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.05 * winter.heater_J);
+  EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.03 * kGHeat) << run.out;
+  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.03 * winter.heater_J);
   EXPECT_TRUE(found_effect(json, "mass_error").empty()) << run.out;
-  // what the payload itself costs: more rolling resistance and more loss, so more energy (not
-  // what the heater gave back when refitted beside it)
-  EXPECT_GT(json_number(payload, {"energy_J", "winter.csv"}), 0.0) << run.out;
-  EXPECT_NEAR(json_number(payload, {"energy_J", "summer.csv"}), 0.0, 1.0) << "the held-out car carries none";
 }
 
 // The i3 with `truth`'s regeneration caps, fitted on a 500 s US06 and held out on a 300 s UDDS,

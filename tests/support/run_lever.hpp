@@ -31,6 +31,7 @@ class ScratchDirectory {
     std::filesystem::create_directories(path_);
   }
   ~ScratchDirectory() {
+    if (std::getenv("LEVER_KEEP_SCRATCH")) return;  // for inspecting a failed test's files
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
   }
