@@ -206,8 +206,9 @@ TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
 }
 
 // Two effects at once: the winter log also climbs and descends hills of 30 m. Both are found, one
-// after the other, the first refitted together with the second (inserted alone, the first
-// absorbs part of the second: a heater of 230 W/K takes the hills' climb).
+// after the other, the first refitted together with the second. (Before the shaft as recorded,
+// a heater inserted alone absorbed part of the hills: 230 W/K took their climb. Now the heater is
+// fitted from the electrical channels and the hills from the torque.)
 TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   const ScratchDirectory dir;
   const TruthLog winter = make_log(dir, "winter", "udds", 600, {.ambient_c = 2.0, .hill = true});
