@@ -71,16 +71,19 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
   return out;
 }
 
-// The held-out gain, %, over the channels the effect moves on the fitting recordings (its
-// weighted residual there changes by more than kMovedChannel): at a shaft as recorded a payload
-// moves the torque alone, and the pack's channels, which it cannot change, would only dilute it.
+// The held-out gain, %, over the channels the effect moves on the fitting recordings (their
+// weighted squared residual changes by more than kMovedChannel of all channels' together): at a
+// shaft as recorded a payload moves the torque alone, and the pack's channels, which it cannot
+// change, would only dilute it. Measured against the whole residual, not the channel's own: a
+// channel fitted down to its noise moves by a percent of itself under the solver's scatter.
 constexpr double kMovedChannel = 0.01;
 double held_out_gain_pct(const Residuals& fit_before, const Residuals& fit_after, const Residuals& hold_before,
                          const Residuals& hold_after) {
   const std::vector<double> b = fit_before.rss_by_channel(), a = fit_after.rss_by_channel();
+  const double whole = std::max(fit_before.rss(), 1e-300);
   std::vector<std::string> moved;
   for (std::size_t c = 0; c < fit_before.channels.size() && c < fit_after.channels.size(); ++c)
-    if (std::abs(a[c] - b[c]) > kMovedChannel * std::max(b[c], 1e-300)) moved.push_back(fit_before.channels[c]);
+    if (std::abs(a[c] - b[c]) > kMovedChannel * whole) moved.push_back(fit_before.channels[c]);
   const auto sum = [&](const Residuals& r) {
     const std::vector<double> by = r.rss_by_channel();
     double s = 0.0;

@@ -94,6 +94,14 @@ void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
     if (!column && (column = recording_.find(channel))) where = recording_.file + " column " + channel;
     if (!column) continue;
     point_at_table(instance, *column, where);
+    if (type->find_parameter("present_file")) {
+      RecordingColumn present = *column;
+      for (double& x : present.values) x = std::isnan(x) ? 0.0 : 1.0;
+      const std::string path = temporary_table_path(instance.name + "_present");
+      files_.push_back(path);
+      write_table(path, recording_.time, present.values);
+      instance.parameters["present_file"] = generated_value(std::filesystem::absolute(path).string(), where);
+    }
     if (type->find_parameter("bound")) instance.parameters["bound"] = generated_value(1.0, where);
   }
 }

@@ -26,7 +26,8 @@ class RecordingDrive {
   // Points every top-level instance that reads a recorded channel (a text parameter `channel`
   // naming one of the recording's context channels, else one of its columns, and a `file` table:
   // RecordedSignal, ElevationGrade, RecordedShaftTorque) at a temporary CSV of that channel, and
-  // sets its `bound` to 1 if it has one.
+  // sets its `bound` to 1 if it has one. A type with a `present_file` also gets a table of 1
+  // where the channel is present and 0 where it is missing (a gap, an excluded defect).
   // Called last, after any candidate effect has added its instances.
   void bind_context(Netlist& netlist, const Library& library);
   // Sets the stop time to the recording's last time (InputError when that is not after the start).

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -116,25 +117,34 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
   return t;
 }
 
-// The logger's own fault: one sample of the voltage column 15 V off, at `time`.
-void add_voltage_spike(const std::string& log, double time) {
+// Rewrites the cells of column `column` (0-based) in the rows whose time lies in [from, to].
+void rewrite_column(const std::string& log, std::size_t column, double from, double to,
+                    const std::function<std::string(const std::string&)>& change) {
   std::ifstream in(log, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   in.close();
   std::string line, out;
+  bool header = true;
   while (std::getline(text, line)) {
-    if (std::abs(std::atof(line.c_str()) - time) < 1e-6 && line.find(';') != std::string::npos) {
+    const double time = std::atof(line.c_str());
+    if (!header && time >= from - 1e-6 && time <= to + 1e-6) {
       std::vector<std::string> cells;
       std::stringstream row(line);
       for (std::string cell; std::getline(row, cell, ';');) cells.push_back(cell);
-      cells[4] = std::to_string(std::atof(cells[4].c_str()) + 15.0);  // Battery Voltage [V]
+      cells[column] = change(cells[column]);
       line.clear();
       for (std::size_t k = 0; k < cells.size(); ++k) line += (k ? ";" : "") + cells[k];
     }
+    header = false;
     out += line + "\n";
   }
   std::ofstream(log, std::ios::binary) << out;
+}
+
+// The logger's own fault: one sample of the voltage column (Battery Voltage [V]) 15 V off, at `time`.
+void add_voltage_spike(const std::string& log, double time) {
+  rewrite_column(log, 4, time, time, [](const std::string& v) { return std::to_string(std::atof(v.c_str()) + 15.0); });
 }
 
 // lever diagnose on the i3 through the shipped map: `logs` are the --recording and --holdout
@@ -268,6 +278,20 @@ TEST(DiagnoseLogs, AHillTheModelLacksShowsInTheTorqueAndNotInThePack) {
   EXPECT_GT(hill_torque, 5.0) << run.out;  // 30 m over 500 m of road: about 4 % grade, 20 N*m at the motor
   EXPECT_LT(flat_torque, 0.01) << run.out;
   EXPECT_NE(run.out.find("grade_profile"), std::string::npos) << run.out;
+}
+
+// Where the recorded torque is missing (a gap, an excluded defect), the shaft takes the model's
+// own command: the truth is the model as written, so the pack's energy stays the truth's (the
+// recorded table alone would bridge the 40 s with a straight line between its ends).
+TEST(DiagnoseLogs, AGapInTheRecordedTorqueIsBridgedByTheModelsCommand) {
+  const ScratchDirectory dir;
+  const TruthLog log = make_log(dir, "gap", "hwfet", 300, {});
+  rewrite_column(log.log, 3, 100.0, 140.0, [](const std::string&) { return std::string(); });  // Motor Torque [Nm]
+  const auto run = diagnose_i3(dir, {"--recording", log.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  EXPECT_LT(std::abs(json_number(json, {"baseline", "gap.csv", "battery_energy_error_pct"})), 0.1) << run.out;
+  EXPECT_NE(json.find("\"verdicts\": []"), std::string::npos) << run.out;  // and no effect is invented for it
 }
 
 // A winter trip that also carried 120 kg (the dataset's winter trips carried 60-160 kg), fitted
