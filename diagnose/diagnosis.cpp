@@ -71,18 +71,20 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
   return out;
 }
 
-// The held-out gain, %, over the channels the effect moves on the fitting recordings (their
-// weighted squared residual changes by more than kMovedChannel of all channels' together): at a
-// shaft as recorded a payload moves the torque alone, and the pack's channels, which it cannot
-// change, would only dilute it. Measured against the whole residual, not the channel's own: a
-// channel fitted down to its noise moves by a percent of itself under the solver's scatter.
+// The held-out gain, %, over every channel, or at a shaft as recorded (`split`) over the channels
+// the effect moves on the fitting recordings (their weighted squared residual changes by more
+// than kMovedChannel of all channels' together): there a payload moves the torque alone, and the
+// pack's channels, which it cannot change, would only dilute it. Measured against the whole
+// residual, not the channel's own: a channel fitted down to its noise moves by a percent of
+// itself under the solver's scatter. Not for a model simulated whole: there every channel sees
+// every effect, and on the Volt's concealed cases the rule let a later round invent one more.
 constexpr double kMovedChannel = 0.01;
 double held_out_gain_pct(const Residuals& fit_before, const Residuals& fit_after, const Residuals& hold_before,
-                         const Residuals& hold_after) {
+                         const Residuals& hold_after, bool split) {
   const std::vector<double> b = fit_before.rss_by_channel(), a = fit_after.rss_by_channel();
   const double whole = std::max(fit_before.rss(), 1e-300);
   std::vector<std::string> moved;
-  for (std::size_t c = 0; c < fit_before.channels.size() && c < fit_after.channels.size(); ++c)
+  for (std::size_t c = 0; split && c < fit_before.channels.size() && c < fit_after.channels.size(); ++c)
     if (std::abs(a[c] - b[c]) > kMovedChannel * whole) moved.push_back(fit_before.channels[c]);
   const auto sum = [&](const Residuals& r) {
     const std::vector<double> by = r.rss_by_channel();
@@ -141,6 +143,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     d.verdict.explanation = verdict_without_effect(false, {});
     return d;
   }
+  const bool split = std::any_of(base_runs.begin(), base_runs.end(),
+                                 [](const SimulatedRecording& run) { return !run.recorded_shafts.empty(); });
   const ChannelSigma sigma = channel_sigma(base_runs, d.mismatches);
   const Residuals baseline = weighted_residuals(base_runs, sigma);
   const Residuals hold_baseline = weighted_residuals(hold_runs, sigma);
@@ -285,7 +289,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       s.hold_runs = hold_runs;
     }
     const Residuals after = weighted_residuals(s.hold_runs, sigma, c.channel, offset);
-    r.holdout_gain_pct = held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after);
+    r.holdout_gain_pct = held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, split);
     const HoldoutFigures before_f = figures(hold_runs), after_f = figures(s.hold_runs, c.channel, offset);
     const double hold_energy = simulated_battery_energy(hold_runs);
     const double inactive_share = c.conditional && hold_energy != 0.0
