@@ -10,6 +10,8 @@
 #include <variant>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
+#include "diagnose/elevation_over_distance.hpp"
 #include "diagnose/generated_value.hpp"
 
 namespace lever::diagnose {
@@ -82,7 +84,27 @@ std::string text_parameter(const InstanceDecl& instance, const ComponentType& ty
   return "";
 }
 
+// A number parameter on this instance in SI: its own (a number or a quantity such as "100 m"),
+// else the type's default; NaN when it is neither (an expression).
+double number_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
+  const auto number = [](const std::variant<double, std::string, bool>& v) {
+    if (const auto* x = std::get_if<double>(&v)) return *x;
+    if (const auto* text = std::get_if<std::string>(&v); text && looks_like_quantity(*text)) return parse_quantity(*text).value_si;
+    return std::nan("");
+  };
+  if (auto it = instance.parameters.find(name); it != instance.parameters.end()) return number(it->second.value);
+  if (const ParameterDecl* p = type.find_parameter(name); p && p->default_value) return number(p->default_value->value);
+  return std::nan("");
+}
+
 }  // namespace
+
+const RecordingColumn* RecordingDrive::driven_speed() const {
+  const Dimension speed = parse_unit("m/s").dim;
+  for (const std::string& name : driven_)
+    if (const RecordingColumn* c = recording_.find(name); c && c->unit.dim == speed) return c;
+  return nullptr;
+}
 
 void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
   for (InstanceDecl& instance : netlist.components) {
@@ -93,7 +115,16 @@ void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
     std::string where = recording_.file + " context channel " + channel;
     if (!column && (column = recording_.find(channel))) where = recording_.file + " column " + channel;
     if (!column) continue;
-    point_at_table(instance, *column, where);
+    // an elevation read over the distance driven (ElevationGrade): needs the speed that drives the model
+    const double step = type->find_parameter("distance_step") ? number_parameter(instance, *type, "distance_step") : 0.0;
+    const RecordingColumn* speed = step > 0.0 ? driven_speed() : nullptr;
+    if (speed) {
+      RecordingColumn over_distance = *column;
+      over_distance.values = elevation_over_distance(recording_.time, speed->values, column->values, step);
+      point_at_table(instance, over_distance, where + ", over the distance driven");
+    } else {
+      point_at_table(instance, *column, where);
+    }
     if (type->find_parameter("present_file")) {
       RecordingColumn present = *column;
       for (double& x : present.values) x = std::isnan(x) ? 0.0 : 1.0;

@@ -27,7 +27,9 @@ class RecordingDrive {
   // naming one of the recording's context channels, else one of its columns, and a `file` table:
   // RecordedSignal, ElevationGrade, RecordedShaftTorque) at a temporary CSV of that channel, and
   // sets its `bound` to 1 if it has one. A type with a `present_file` also gets a table of 1
-  // where the channel is present and 0 where it is missing (a gap, an excluded defect).
+  // where the channel is present and 0 where it is missing (a gap, an excluded defect). A type
+  // with a `distance_step` > 0 reads the channel over the distance the driving speed covers
+  // (elevation_over_distance.hpp), where the recording drives a speed.
   // Called last, after any candidate effect has added its instances.
   void bind_context(Netlist& netlist, const Library& library);
   // Sets the stop time to the recording's last time (InputError when that is not after the start).
@@ -41,6 +43,8 @@ class RecordingDrive {
   // Writes `column` over time to a temporary table (removed with this object) and sets the
   // instance's `file` to it.
   void point_at_table(InstanceDecl& instance, const RecordingColumn& column, const std::string& where);
+  // The recorded speed that drives the model (a driven column in m/s), null when none does.
+  const RecordingColumn* driven_speed() const;
 
   const Recording& recording_;
   std::set<std::string> driven_;

@@ -7,6 +7,7 @@
 
 #include "core/name_list.hpp"
 #include "diagnose/close_names.hpp"
+#include "diagnose/lowpass.hpp"
 
 namespace lever::diagnose {
 namespace {
@@ -174,6 +175,7 @@ RecordingColumn mapped_column(const LogHeader& header, const MappedColumn& entry
   }
   conversion = table::convert_cell(section + " '" + entry.key + "' (log column '" + header.cells[cell] + "')", cell,
                                    column.unit, entry.scale, entry.offset);
+  column.lowpass_s = entry.lowpass_s;
   return column;
 }
 
@@ -207,17 +209,22 @@ Recording read_mapped_recording(const std::string& log_path, const LogMap& map) 
   layout.time = table::convert_cell("the time column '" + header.cells[time_cell] + "'", time_cell, time_unit);
 
   for (const MappedColumn& entry : map.columns) {
+    if (entry.optional && match_header(header, entry.column).cells.empty()) continue;
     table::CellConversion conversion;
     rec.columns.push_back(mapped_column(header, entry, "[columns]", conversion));
     rec.mapped_from[entry.key] = MappedFrom{header.cells[conversion.cell], entry.where};
     layout.columns.push_back(std::move(conversion));
   }
   for (const MappedColumn& entry : map.context) {
+    if (entry.optional && match_header(header, entry.column).cells.empty()) continue;
     table::CellConversion conversion;
     rec.context.push_back(mapped_column(header, entry, "[context]", conversion));
     layout.context.push_back(std::move(conversion));
   }
   table::read_rows(in, header.line, layout, rec);
+  for (auto* columns : {&rec.columns, &rec.context})
+    for (RecordingColumn& c : *columns)
+      if (c.lowpass_s > 0.0) c.values = zero_phase_lowpass(rec.time, c.values, c.lowpass_s);
   return rec;
 }
 
@@ -238,6 +245,17 @@ std::vector<std::string> unmapped_log_columns(const std::string& log_path, const
   return out;
 }
 
+std::vector<std::string> missing_optional_columns(const std::string& log_path, const LogMap& map) {
+  std::ifstream in = open_log(log_path);
+  const LogHeader header = read_log_header(in, log_path, map);
+  std::vector<std::string> out;
+  for (const auto* entries : {&map.columns, &map.context})
+    for (const MappedColumn& entry : *entries)
+      if (entry.optional && match_header(header, entry.column).cells.empty())
+        out.push_back("'" + trimmed(entry.column) + "' (" + entry.key + ")");
+  return out;
+}
+
 std::string unmapped_columns_note(const std::vector<std::string>& log_paths, const LogMap& map) {
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> groups;  // unmapped columns, logs
   for (const std::string& path : log_paths) {
@@ -252,6 +270,12 @@ std::string unmapped_columns_note(const std::vector<std::string>& log_paths, con
     note += "note: " + name_list(logs) + ": " + std::to_string(columns.size()) + " log column" +
             (columns.size() == 1 ? "" : "s") + " the map does not read " + (columns.size() == 1 ? "is" : "are") +
             " ignored: " + name_list(columns, columns.size()) + "\n";
+  }
+  for (const std::string& path : log_paths) {
+    const std::vector<std::string> missing = missing_optional_columns(path, map);
+    if (!missing.empty())
+      note += "note: " + path + " lacks the optional column" + (missing.size() == 1 ? " " : "s ") +
+              name_list(missing, missing.size()) + ": read without " + (missing.size() == 1 ? "it" : "them") + "\n";
   }
   return note;
 }

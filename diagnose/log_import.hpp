@@ -13,7 +13,8 @@ namespace lever::diagnose {
 // The log read through `map`: every [columns] entry becomes a column named by its model
 // variable (check_against_model then checks those names against a model), every [context]
 // entry a context column; other log columns are dropped. A mapped column missing from the log is
-// an InputError naming the log's header line and its close header names.
+// an InputError naming the log's header line and its close header names, unless the entry is
+// `optional` (the recording then lacks that column).
 Recording read_mapped_recording(const std::string& log_path, const LogMap& map);
 
 // The log's header columns that `map` neither reads nor ignores, in log order without repeats:
@@ -21,7 +22,8 @@ Recording read_mapped_recording(const std::string& log_path, const LogMap& map);
 std::vector<std::string> unmapped_log_columns(const std::string& log_path, const LogMap& map);
 
 // One note line per distinct list of unmapped_log_columns over the logs ("note: a.csv, b.csv: 3
-// log columns the map does not read are ignored: x, y, z"); "" when every column is read or ignored.
+// log columns the map does not read are ignored: x, y, z"), then one per log that lacks an
+// optional entry's column; "" when every column is read or ignored and none is missing.
 std::string unmapped_columns_note(const std::vector<std::string>& log_paths, const LogMap& map);
 
 // The header names `wanted` matches: the exact text (trimmed), else the same name before '['

@@ -13,6 +13,27 @@ double read_number(const toml::node& node, const std::string& file, const std::s
   throw InputError(what + " must be a number", location(node, file));
 }
 
+// A time constant: "10 s" (any time unit) or a bare number of seconds; > 0.
+double read_time(const toml::node& node, const std::string& file, const std::string& what) {
+  double seconds = 0.0;
+  if (node.is_string()) {
+    const std::string text = read_string(node, file, what);
+    Quantity q;
+    try {
+      q = parse_quantity(text);
+    } catch (const InputError& e) {
+      throw InputError(what + " '" + text + "': " + e.what(), location(node, file));
+    }
+    if (q.has_unit && !(q.dim == parse_unit("s").dim))
+      throw InputError(what + " '" + text + "' is not a time", location(node, file));
+    seconds = q.value_si;
+  } else {
+    seconds = read_number(node, file, what);
+  }
+  if (!(seconds > 0.0)) throw InputError(what + " must be a time above 0", location(node, file));
+  return seconds;
+}
+
 char read_separator(const toml::node& node, const std::string& file) {
   const std::string text = read_string(node, file, "[log] separator");
   if (text == "auto") return 0;
@@ -50,7 +71,7 @@ MappedColumn read_entry(const toml::key& key, const toml::node& node, const std:
   const std::string what = section + " '" + std::string(key.str()) + "'";
   const toml::table* entry = node.as_table();
   if (!entry) throw InputError(what + " must be { column = \"<log column>\" }", location(node, file));
-  expect_keys(*entry, file, what, {"column", "unit", "scale", "offset"});
+  expect_keys(*entry, file, what, {"column", "unit", "scale", "offset", "optional", "lowpass"});
   MappedColumn out;
   out.key = std::string(key.str());
   out.where = location(key, file);
@@ -63,6 +84,12 @@ MappedColumn read_entry(const toml::key& key, const toml::node& node, const std:
   }
   if (const toml::node* n = entry->get("scale")) out.scale = read_number(*n, file, what + " scale");
   if (const toml::node* n = entry->get("offset")) out.offset = read_number(*n, file, what + " offset");
+  if (const toml::node* n = entry->get("optional")) {
+    const std::optional<bool> flag = n->value<bool>();
+    if (!flag || !n->is_boolean()) throw InputError(what + " optional must be true or false", location(*n, file));
+    out.optional = *flag;
+  }
+  if (const toml::node* n = entry->get("lowpass")) out.lowpass_s = read_time(*n, file, what + " lowpass");
   return out;
 }
 

@@ -20,6 +20,8 @@ struct MappedColumn {
   Unit unit;             // parsed unit_text
   double scale = 1.0;    // log value * scale + offset, in the log's unit, before conversion to SI
   double offset = 0.0;
+  bool optional = false; // a log without the column is read without it (a note says so), not refused
+  double lowpass_s = 0.0;  // > 0: compared as low-passed with this time constant [s] (lowpass.hpp)
   SourceLoc where;       // the entry in the map
 };
 

@@ -19,6 +19,9 @@ struct RecordingColumn {
   Unit unit;              // parsed unit_text (identity when none)
   int header_column = 0;  // 1-based position in the CSV, for messages
   std::vector<double> values;  // SI, one per time; NaN where the cell was empty or NaN
+  // > 0: compared as low-passed with this time constant [s] (lowpass.hpp): `values` are filtered
+  // when read, the simulation before it is compared.
+  double lowpass_s = 0.0;
 };
 
 // Where a column read through a column map (log_map.hpp) came from, for messages.

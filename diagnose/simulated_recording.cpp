@@ -5,6 +5,7 @@
 
 #include "core/model.hpp"
 #include "diagnose/drive_from_recording.hpp"
+#include "diagnose/lowpass.hpp"
 #include "diagnose/shaft_from_recording.hpp"
 #include "diagnose/signal_error.hpp"
 #include "diagnose/start_from_recording.hpp"
@@ -83,7 +84,12 @@ SimulatedRecording simulate_recording(const std::string& model_path, const Recor
   }
   const Results results =
       simulate(*model->dae, model->system, model->layout, options_from(model->netlist.settings), outputs);
-  for (std::size_t s = 0; s < out.measured.size(); ++s) out.simulated.push_back(at_times(results, s, rec.time));
+  for (std::size_t s = 0; s < out.measured.size(); ++s) {
+    out.simulated.push_back(at_times(results, s, rec.time));
+    // compared as the recording was read: low-passed alike (lowpass.hpp)
+    const double tau = rec.find(out.measured[s])->lowpass_s;
+    if (tau > 0.0) out.simulated.back() = zero_phase_lowpass(rec.time, out.simulated.back(), tau);
+  }
   for (std::size_t c = 0; c < context_found.size(); ++c)
     out.context[context_found[c]] = at_times(results, out.measured.size() + c, rec.time);
   out.model = std::move(model);

@@ -5,9 +5,11 @@
 // context channel carries. The heater's energy is the truth's own, never lever's output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,6 +41,8 @@ struct Truth {
   double payload_kg = 0.0;     // on top of the EPA test weight
   double regen_cap = 0.0;      // [N*m] RegenLimit's tau_abs at the axle (0: the model's own)
   double regen_power = 0.0;    // [W] RegenLimit's P_max at the wheels (0: the model's own)
+  double map_fix_s = 0.0;      // > 0: the log's elevation is a map's, the road's at a fix every so many
+                               // seconds and linear in time between (it moves while the car stands)
 };
 
 // The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
@@ -79,7 +83,9 @@ struct TruthLog {
 };
 
 // Simulates the truth on `cycle` and writes what the car's logger would: the dataset's columns
-// and units, a Latin-1 header, the current's sign flipped, the elevation (500 m when flat).
+// and units, a Latin-1 header, the current's sign flipped, the elevation (500 m when flat), the
+// accelerometer (the body's specific force: its acceleration plus g times the grade, with the
+// car's vibration on it).
 TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const std::string& cycle, double seconds,
                   const Truth& truth) {
   const double ambient_c = truth.ambient_c;
@@ -87,7 +93,7 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
   const std::string out = dir.file(name + "_truth.csv");
   const auto simulate = [&](const std::string& truth) {
     const auto run = run_lever({"simulate", truth, "--cycle", cycle, "--stop-time", std::to_string(seconds), "--interval", "0.1",
-                                "--signals", "body.v,body.s,battery.v,battery.i,battery.SOC,battery.T,motor.tau,heater.E_elec",
+                                "--signals", "body.v,body.s,battery.v,battery.i,battery.SOC,battery.T,motor.tau,heater.E_elec,body.a_long",
                                 "-o", out});
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return lever::test::read_signal_csv(out);
@@ -99,7 +105,27 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
   std::ofstream log(t.log, std::ios::binary);
   const std::string deg = "\xb0";  // Latin-1, as the dataset writes it
   log << "Time [s];Velocity [km/h];Elevation [m];Motor Torque [Nm];Battery Voltage [V];Battery Current [A];"
-      << "Battery Temperature [" << deg << "C];SoC [%];Heating Power CAN [kW];Ambient Temperature [" << deg << "C]\n";
+      << "Battery Temperature [" << deg << "C];SoC [%];Heating Power CAN [kW];Ambient Temperature [" << deg << "C];"
+      << "Longitudinal Acceleration [m/s^2]\n";
+  // the logged elevation: the road's where the car is, or a map's between fixes in time
+  std::vector<double> fix_time, fix_z;
+  for (std::size_t k = 0; k < s.rows(); ++k)
+    if (truth.map_fix_s > 0 && (fix_time.empty() || s.time()[k] >= fix_time.back() + truth.map_fix_s - 1e-6)) {
+      fix_time.push_back(s.time()[k]);
+      fix_z.push_back(hill_elevation(s.column("body.s")[k]));
+    }
+  const auto logged_elevation = [&](std::size_t k) {
+    if (!hill) return 500.0;
+    if (fix_time.empty()) return hill_elevation(s.column("body.s")[k]);
+    const std::size_t j = std::upper_bound(fix_time.begin(), fix_time.end(), s.time()[k]) - fix_time.begin();
+    if (j >= fix_time.size()) return fix_z.back();
+    const double w = (s.time()[k] - fix_time[j - 1]) / (fix_time[j] - fix_time[j - 1]);
+    return fix_z[j - 1] + w * (fix_z[j] - fix_z[j - 1]);
+  };
+  // the accelerometer's scatter: the real logs' reading less the derivative of their speed has a
+  // standard deviation of 0.2 m/s^2 at 10 Hz (the car's vibration); the same seed for every log
+  std::mt19937 generator(7);
+  std::normal_distribution<double> vibration(0.0, 0.2);
   double previous = -1;
   for (std::size_t k = 0; k < s.rows(); ++k) {
     const double time = s.time()[k];
@@ -107,10 +133,10 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     previous = time;
     const double heater_W = kGHeat * std::max(0.0, kSetPoint - (ambient_c + 273.15));
     char row[400];
-    std::snprintf(row, sizeof row, "%.1f;%.3f;%.2f;%.2f;%.3f;%.3f;%.2f;%.3f;%.3f;%.1f\n", time, s.column("body.v")[k] * 3.6,
-                  hill ? hill_elevation(s.column("body.s")[k]) : 500.0,
+    std::snprintf(row, sizeof row, "%.1f;%.3f;%.2f;%.2f;%.3f;%.3f;%.2f;%.3f;%.3f;%.1f;%.2f\n", time, s.column("body.v")[k] * 3.6,
+                  logged_elevation(k),
                   s.column("motor.tau")[k], s.column("battery.v")[k], -s.column("battery.i")[k],
-                  s.column("battery.T")[k] - 273.15, 100 * s.column("battery.SOC")[k], heater_W / 1e3, ambient_c);
+                  s.column("battery.T")[k] - 273.15, 100 * s.column("battery.SOC")[k], heater_W / 1e3, ambient_c, s.column("body.a_long")[k] + vibration(generator));
     log << row;
   }
   t.heater_J = s.column("heater.E_elec").back();
@@ -278,6 +304,23 @@ TEST(DiagnoseLogs, AHillTheModelLacksShowsInTheTorqueAndNotInThePack) {
   EXPECT_GT(hill_torque, 5.0) << run.out;  // 30 m over 500 m of road: about 4 % grade, 20 N*m at the motor
   EXPECT_LT(flat_torque, 0.01) << run.out;
   EXPECT_NE(run.out.find("grade_profile"), std::string::npos) << run.out;
+}
+
+// The hills again, logged the way the i3's logger does: its elevation is a map's, the road's at a
+// fix every 10 s and a straight line in time between, so it climbs and descends while the car
+// stands at a light. Read over the distance driven, the grade is the road's mean slope between
+// nodes 100 m apart, and the hills are found at their own scale. (Read over time they are found
+// too, at 0.93 against 1.08 over distance: on these hills the crawls are short.)
+TEST(DiagnoseLogs, AHillLoggedFromAMapIsFoundOverTheDistanceDriven) {
+  const ScratchDirectory dir;
+  const TruthLog hilly = make_log(dir, "hilly", "udds", 500, {.hill = true, .map_fix_s = 10.0});
+  const TruthLog flat = make_log(dir, "flat", "hwfet", 300, {});
+  const auto run = diagnose_i3(dir, {"--recording", hilly.log, "--holdout", flat.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  const std::string grade = found_effect(json, "grade_profile");
+  ASSERT_FALSE(grade.empty()) << run.out;
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale"}), 1.0, 0.15) << run.out;
 }
 
 // Where the recorded torque is missing (a gap, an excluded defect), the shaft takes the model's

@@ -62,7 +62,7 @@ TEST(LogImport, ReadsATripOfTheDatasetThroughTheShippedMap) {
   const LogMap map = read_log_map(source_path("models/maps/bmw_i3_log.toml"));
   const Recording rec = read_mapped_recording(write(dir, "trip.csv", kTrip), map);
   EXPECT_EQ(rec.time, (std::vector<double>{0.0, 0.1, 0.2}));
-  ASSERT_EQ(rec.columns.size(), 7u);  // in the map's order
+  ASSERT_EQ(rec.columns.size(), 7u);  // in the map's order; the optional accelerometer is not in this log
   EXPECT_EQ(rec.columns[0].name, "cycle.v_target");
   EXPECT_EQ(rec.columns[6].name, "motor.tau");
   // 36 km/h = 10 m/s, 72 km/h = 20 m/s; the same log column feeds two variables
@@ -165,6 +165,54 @@ TEST(LogImport, UnmappedColumnsAreIgnoredAndListedOnceInANote) {
   EXPECT_TRUE(contains(note, a + ", " + b)) << note;
   EXPECT_TRUE(contains(note, "8 log columns")) << note;
   EXPECT_FALSE(contains(note, "Elevation")) << note;
+}
+
+// An optional entry (the shipped map's accelerometer) is read where the log has its column and
+// left out, with a note, where it does not; a required one the log lacks stays an error.
+TEST(LogImport, AnOptionalColumnALogLacksIsLeftOutWithANote) {
+  const ScratchDirectory dir;
+  const LogMap map = read_log_map(write(dir, "map.toml",
+                                        "[log]\ntime = \"Time [s]\"\n[columns]\n"
+                                        "\"body.v\" = { column = \"Velocity [km/h]\" }\n"
+                                        "\"body.a_long\" = { column = \"Longitudinal Acceleration [m/s^2]\", optional = true }\n"));
+  const std::string without = write(dir, "without.csv", kTrip);
+  const std::string with = write(dir, "with.csv", "Time [s];Velocity [km/h];Longitudinal Acceleration [m/s^2]\n"
+                                                  "0;0;0.25\n0.1;36;-1.5\n");
+  const Recording lacking = read_mapped_recording(without, map);
+  ASSERT_EQ(lacking.columns.size(), 1u);
+  EXPECT_EQ(lacking.find("body.a_long"), nullptr);
+  const Recording having = read_mapped_recording(with, map);
+  EXPECT_DOUBLE_EQ(column(having, "body.a_long").values[1], -1.5);
+  const std::string note = lever::diagnose::unmapped_columns_note({without, with}, map);
+  EXPECT_TRUE(contains(note, without + " lacks the optional column 'Longitudinal Acceleration [m/s^2]' (body.a_long)")) << note;
+  EXPECT_FALSE(contains(note, with + " lacks")) << note;
+  const auto bad = [&](const std::string& entry) {
+    try {
+      read_log_map(write(dir, "bad.toml", "[log]\ntime = \"Time [s]\"\n[columns]\n\"body.v\" = " + entry + "\n"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", optional = 1 }"), "optional must be true or false"));
+  EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", lowpass = \"10 kg\" }"), "is not a time"));
+  EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", lowpass = 0 }"), "must be a time above 0"));
+}
+
+// `lowpass`: the column is read filtered (a time with its unit, or seconds), the others as written.
+TEST(LogImport, ALowpassColumnIsReadFiltered) {
+  const ScratchDirectory dir;
+  const LogMap map = read_log_map(write(dir, "map.toml",
+                                        "[log]\ntime = \"Time [s]\"\n[columns]\n"
+                                        "\"body.v\" = { column = \"Velocity [km/h]\" }\n"
+                                        "\"body.a_long\" = { column = \"Longitudinal Acceleration [m/s^2]\", lowpass = \"0.1 min\" }\n"));
+  const Recording rec = read_mapped_recording(
+      write(dir, "log.csv", "Time [s];Velocity [km/h];Longitudinal Acceleration [m/s^2]\n0;0;0\n6;36;1\n"), map);
+  EXPECT_DOUBLE_EQ(column(rec, "body.a_long").lowpass_s, 6.0);
+  const double a = 1.0 - std::exp(-1.0);  // one step of 6 s at 6 s, forward then backward
+  EXPECT_NEAR(column(rec, "body.a_long").values[1], a, 1e-12);
+  EXPECT_NEAR(column(rec, "body.a_long").values[0], a * (1.0 - a), 1e-12);
+  EXPECT_DOUBLE_EQ(column(rec, "body.v").values[1], 10.0);
 }
 
 TEST(LogImport, LatinOneHeadersAreReadWhenTheMapSaysSoOrAuto) {
