@@ -176,6 +176,7 @@ RecordingColumn mapped_column(const LogHeader& header, const MappedColumn& entry
   conversion = table::convert_cell(section + " '" + entry.key + "' (log column '" + header.cells[cell] + "')", cell,
                                    column.unit, entry.scale, entry.offset);
   column.lowpass_s = entry.lowpass_s;
+  column.drives_shaft = entry.drive_shaft;
   return column;
 }
 

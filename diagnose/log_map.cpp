@@ -13,6 +13,15 @@ double read_number(const toml::node& node, const std::string& file, const std::s
   throw InputError(what + " must be a number", location(node, file));
 }
 
+// A true/false key of an entry, `fallback` when absent.
+bool read_flag(const toml::table& entry, const std::string& key, const std::string& file, const std::string& what,
+               bool fallback) {
+  const toml::node* n = entry.get(key);
+  if (!n) return fallback;
+  if (!n->is_boolean()) throw InputError(what + " " + key + " must be true or false", location(*n, file));
+  return *n->value<bool>();
+}
+
 // A time constant: "10 s" (any time unit) or a bare number of seconds; > 0.
 double read_time(const toml::node& node, const std::string& file, const std::string& what) {
   double seconds = 0.0;
@@ -71,7 +80,7 @@ MappedColumn read_entry(const toml::key& key, const toml::node& node, const std:
   const std::string what = section + " '" + std::string(key.str()) + "'";
   const toml::table* entry = node.as_table();
   if (!entry) throw InputError(what + " must be { column = \"<log column>\" }", location(node, file));
-  expect_keys(*entry, file, what, {"column", "unit", "scale", "offset", "optional", "lowpass"});
+  expect_keys(*entry, file, what, {"column", "unit", "scale", "offset", "optional", "lowpass", "drive_shaft"});
   MappedColumn out;
   out.key = std::string(key.str());
   out.where = location(key, file);
@@ -84,11 +93,8 @@ MappedColumn read_entry(const toml::key& key, const toml::node& node, const std:
   }
   if (const toml::node* n = entry->get("scale")) out.scale = read_number(*n, file, what + " scale");
   if (const toml::node* n = entry->get("offset")) out.offset = read_number(*n, file, what + " offset");
-  if (const toml::node* n = entry->get("optional")) {
-    const std::optional<bool> flag = n->value<bool>();
-    if (!flag || !n->is_boolean()) throw InputError(what + " optional must be true or false", location(*n, file));
-    out.optional = *flag;
-  }
+  out.optional = read_flag(*entry, "optional", file, what, false);
+  out.drive_shaft = read_flag(*entry, "drive_shaft", file, what, true);
   if (const toml::node* n = entry->get("lowpass")) out.lowpass_s = read_time(*n, file, what + " lowpass");
   return out;
 }

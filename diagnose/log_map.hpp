@@ -22,6 +22,7 @@ struct MappedColumn {
   double offset = 0.0;
   bool optional = false; // a log without the column is read without it (a note says so), not refused
   double lowpass_s = 0.0;  // > 0: compared as low-passed with this time constant [s] (lowpass.hpp)
+  bool drive_shaft = true; // false: a machine's torque column is compared only, never drives the shaft
   SourceLoc where;       // the entry in the map
 };
 

@@ -22,6 +22,9 @@ struct RecordingColumn {
   // > 0: compared as low-passed with this time constant [s] (lowpass.hpp): `values` are filtered
   // when read, the simulation before it is compared.
   double lowpass_s = 0.0;
+  // A machine's measured torque (M.tau) drives its shaft (shaft_from_recording.hpp) unless the
+  // column map says `drive_shaft = false`: then it is only compared.
+  bool drives_shaft = true;
 };
 
 // Where a column read through a column map (log_map.hpp) came from, for messages.

@@ -48,7 +48,8 @@ std::map<std::string, std::string> shaft_from_recording(Netlist& netlist, const 
   std::map<std::string, std::string> compared_as;
   std::vector<std::string> machines;
   for (const InstanceDecl& i : netlist.components)
-    if (i.type == kMachineType && recording.find(i.name + ".tau")) machines.push_back(i.name);
+    if (const RecordingColumn* tau = recording.find(i.name + ".tau"); i.type == kMachineType && tau && tau->drives_shaft)
+      machines.push_back(i.name);
   for (const std::string& m : machines) {
     ConnectionDecl* command = connection_with(netlist, m + ".tau_cmd");
     ConnectionDecl* shaft = connection_with(netlist, m + ".flange");

@@ -18,7 +18,7 @@ inline const std::string kShaftType = "RecordedShaftTorque";
 inline const std::string kMachineType = "MotorGenerator";
 
 // Splits every top-level MotorGenerator whose `tau` the recording measures (and whose tau_cmd a
-// connection drives) at its shaft. Returns, per measured column, the variable it is compared with
+// connection drives) at its shaft, unless the column map says `drive_shaft = false` for it. Returns, per measured column, the variable it is compared with
 // instead of its own name: "motor.tau" -> "motor_recorded_shaft.tau_asked". The inserted
 // instances read the recorded column once RecordingDrive::bind_context binds them. A split
 // model's Driver instances follow the recorded speed ten times as closely (the machine must turn

@@ -323,6 +323,26 @@ TEST(DiagnoseLogs, AHillLoggedFromAMapIsFoundOverTheDistanceDriven) {
   EXPECT_NEAR(json_number(grade, {"parameters", "scale"}), 1.0, 0.15) << run.out;
 }
 
+// A map that says the torque column must not drive the shaft (`drive_shaft = false`: a torque the
+// car estimates poorly) keeps the model whole: the model's own torque drives the pack, and the
+// hill the model lacks shows in the pack's energy as it did before the split (the climbs cost
+// more than the descents give back).
+TEST(DiagnoseLogs, ATorqueThatMayNotDriveTheShaftLeavesTheModelWhole) {
+  const ScratchDirectory dir;
+  const TruthLog hilly = make_log(dir, "hilly", "udds", 400, {.hill = true});
+  std::string map = read_file(source_path("models/maps/bmw_i3_log.toml"));
+  const std::string torque = "\"motor.tau\" = { column = \"Motor Torque [Nm]\" }";
+  ASSERT_NE(map.find(torque), std::string::npos);
+  map.replace(map.find(torque), torque.size(), "\"motor.tau\" = { column = \"Motor Torque [Nm]\", drive_shaft = false }");
+  std::ofstream(dir.file("whole.toml")) << map;
+  const auto run = run_lever({"diagnose", source_path("models/bmw_i3.toml"), "--map", dir.file("whole.toml"), "--recording",
+                              hilly.log, "--report", dir.file("out")});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  // split, the same log's pack energy is within 0.2 % (AHillTheModelLacksShowsInTheTorqueAndNotInThePack)
+  EXPECT_GT(json_number(json, {"baseline", "hilly.csv", "battery_energy_error_pct"}), 2.0) << run.out;
+}
+
 // Where the recorded torque is missing (a gap, an excluded defect), the shaft takes the model's
 // own command: the truth is the model as written, so the pack's energy stays the truth's (the
 // recorded table alone would bridge the 40 s with a straight line between its ends).

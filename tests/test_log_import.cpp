@@ -197,6 +197,11 @@ TEST(LogImport, AnOptionalColumnALogLacksIsLeftOutWithANote) {
   EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", optional = 1 }"), "optional must be true or false"));
   EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", lowpass = \"10 kg\" }"), "is not a time"));
   EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", lowpass = 0 }"), "must be a time above 0"));
+  EXPECT_TRUE(contains(bad("{ column = \"Velocity [km/h]\", drive_shaft = \"no\" }"), "drive_shaft must be true or false"));
+  EXPECT_FALSE(read_log_map(write(dir, "shaft.toml", "[log]\ntime = \"Time [s]\"\n[columns]\n\"motor.tau\" = { column = "
+                                                     "\"Motor Torque [Nm]\", drive_shaft = false }\n"))
+                   .columns.front()
+                   .drive_shaft);
 }
 
 // `lowpass`: the column is read filtered (a time with its unit, or seconds), the others as written.
