@@ -168,7 +168,8 @@ TEST(LogImport, UnmappedColumnsAreIgnoredAndListedOnceInANote) {
 }
 
 // An optional entry (the shipped map's accelerometer) is read where the log has its column and
-// left out, with a note, where it does not; a required one the log lacks stays an error.
+// left out, with a note, where it does not (a required one the log lacks stays an error:
+// AMissingColumnNamesTheLogHeaderLineAndCloseNames). The new keys' bad values are named.
 TEST(LogImport, AnOptionalColumnALogLacksIsLeftOutWithANote) {
   const ScratchDirectory dir;
   const LogMap map = read_log_map(write(dir, "map.toml",
