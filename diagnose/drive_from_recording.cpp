@@ -75,25 +75,28 @@ void RecordingDrive::drive_inputs(Netlist& netlist, const Library& library) {
 
 namespace {
 
-// The text a parameter has on this instance: its own, else the type's default ("" if neither).
-std::string text_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
-  if (auto it = instance.parameters.find(name); it != instance.parameters.end())
-    if (const auto* text = std::get_if<std::string>(&it->second.value)) return *text;
-  if (const ParameterDecl* p = type.find_parameter(name); p && p->default_value)
-    if (const auto* text = std::get_if<std::string>(&p->default_value->value)) return *text;
-  return "";
+using WrittenParameter = std::variant<double, std::string, bool>;
+
+// The value a parameter has on this instance: its own, else the type's default (null if neither).
+const WrittenParameter* written_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
+  if (auto it = instance.parameters.find(name); it != instance.parameters.end()) return &it->second.value;
+  if (const ParameterDecl* p = type.find_parameter(name); p && p->default_value) return &p->default_value->value;
+  return nullptr;
 }
 
-// A number parameter on this instance in SI: its own (a number or a quantity such as "100 m"),
-// else the type's default; NaN when it is neither (an expression).
+// That value as text ("" when it is none).
+std::string text_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
+  const WrittenParameter* v = written_parameter(instance, type, name);
+  const auto* text = v ? std::get_if<std::string>(v) : nullptr;
+  return text ? *text : "";
+}
+
+// That value as a number in SI (a number, or a quantity such as "100 m"); NaN when it is neither.
 double number_parameter(const InstanceDecl& instance, const ComponentType& type, const std::string& name) {
-  const auto number = [](const std::variant<double, std::string, bool>& v) {
-    if (const auto* x = std::get_if<double>(&v)) return *x;
-    if (const auto* text = std::get_if<std::string>(&v); text && looks_like_quantity(*text)) return parse_quantity(*text).value_si;
-    return std::nan("");
-  };
-  if (auto it = instance.parameters.find(name); it != instance.parameters.end()) return number(it->second.value);
-  if (const ParameterDecl* p = type.find_parameter(name); p && p->default_value) return number(p->default_value->value);
+  const WrittenParameter* v = written_parameter(instance, type, name);
+  if (!v) return std::nan("");
+  if (const auto* x = std::get_if<double>(v)) return *x;
+  if (const auto* text = std::get_if<std::string>(v); text && looks_like_quantity(*text)) return parse_quantity(*text).value_si;
   return std::nan("");
 }
 
@@ -116,7 +119,7 @@ void RecordingDrive::bind_context(Netlist& netlist, const Library& library) {
     if (!column && (column = recording_.find(channel))) where = recording_.file + " column " + channel;
     if (!column) continue;
     // an elevation read over the distance driven (ElevationGrade): needs the speed that drives the model
-    const double step = type->find_parameter("distance_step") ? number_parameter(instance, *type, "distance_step") : 0.0;
+    const double step = number_parameter(instance, *type, "distance_step");  // NaN where the type has none
     const RecordingColumn* speed = step > 0.0 ? driven_speed() : nullptr;
     if (speed) {
       RecordingColumn over_distance = *column;
