@@ -72,20 +72,13 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
 }
 
 // The held-out gain, %, over every channel, or at a shaft as recorded (`split`) over the channels
-// the effect moves on the fitting recordings (their weighted squared residual changes by more
-// than kMovedChannel of all channels' together): there a payload moves the torque alone, and the
-// pack's channels, which it cannot change, would only dilute it. Measured against the whole
-// residual, not the channel's own: a channel fitted down to its noise moves by a percent of
-// itself under the solver's scatter. Not for a model simulated whole: there every channel sees
-// every effect, and on the Volt's concealed cases the rule let a later round invent one more.
-constexpr double kMovedChannel = 0.01;
+// the effect moves on the fitting recordings (moved_channels): there a payload moves the torque
+// alone, and the pack's channels, which it cannot change, would only dilute it. Not for a model
+// simulated whole: there every channel sees every effect, and on the Volt's concealed cases the
+// rule let a later round invent one more.
 double held_out_gain_pct(const Residuals& fit_before, const Residuals& fit_after, const Residuals& hold_before,
                          const Residuals& hold_after, bool split) {
-  const std::vector<double> b = fit_before.rss_by_channel(), a = fit_after.rss_by_channel();
-  const double whole = std::max(fit_before.rss(), 1e-300);
-  std::vector<std::string> moved;
-  for (std::size_t c = 0; split && c < fit_before.channels.size() && c < fit_after.channels.size(); ++c)
-    if (std::abs(a[c] - b[c]) > kMovedChannel * whole) moved.push_back(fit_before.channels[c]);
+  const std::vector<std::string> moved = split ? moved_channels(fit_before, fit_after) : std::vector<std::string>{};
   const auto sum = [&](const Residuals& r) {
     const std::vector<double> by = r.rss_by_channel();
     double s = 0.0;
@@ -174,7 +167,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   for (Candidate& c : library) c = refitting_earlier(c, earlier);
   for (const Candidate& c : library)
     if (c.edit) total += static_cast<int>(c.parameters.size()) + 3;
-  const FitSetup setup{fitting, sigma, base_runs, baseline, tick};
+  const FitSetup setup{fitting, sigma, base_runs, baseline, tick, split};
 
   struct Scored {
     Candidate candidate;
@@ -228,8 +221,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     r.parameters = reported(c, s.fit);
     int k = 0;
     for (bool a : s.fit.active) k += a;
-    r.delta_bic = delta_bic(baseline, s.fit.residuals, k);
-    r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k);
+    r.delta_bic = delta_bic(baseline, s.fit.residuals, k, split);
+    r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k, split);
     for (std::size_t j = 0; j < c.parameters.size(); ++j)
       if (c.parameters[j].prior > 0 && s.fit.active[j])
         r.prior_penalty += std::pow((s.fit.values[j] - c.parameters[j].none) / c.parameters[j].prior, 2);

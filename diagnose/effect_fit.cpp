@@ -174,7 +174,7 @@ Subset choose_subset(const FitSetup& setup, const Candidate& candidate, const st
     for (int j : s) cols.push_back(&columns[j]), lo.push_back(box.lo[j]), hi.push_back(box.hi[j]);
     const BoxSolution joint = box_least_squares(setup.baseline.r, cols, lo, hi);
     const double bic = delta_bic(calibrated_baseline, shifted(setup.baseline, apply_step(setup.baseline.r, cols, joint.x)),
-                                 static_cast<int>(s.size()));
+                                 static_cast<int>(s.size()), setup.split);
     if (bic < best_bic) best_bic = bic, best = {s, joint.cost};
   }
   return best;

@@ -19,6 +19,7 @@ struct FitSetup {
   const std::vector<SimulatedRecording>& baseline_runs;  // the model as written
   const Residuals& baseline;
   std::function<void(const std::string&)> tick;  // after each evaluation
+  bool split = false;  // a shaft as recorded: evidence over the channels an effect moves (delta_bic)
 };
 
 // The model's own parameters moved within their tolerance (mass, road load, capacity, ...), as

@@ -51,7 +51,37 @@ std::vector<double> effective_samples_by_channel(const Residuals& residuals) {
   return n;
 }
 
-double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters) {
+std::vector<std::string> moved_channels(const Residuals& before, const Residuals& after) {
+  const std::vector<double> b = before.rss_by_channel(), a = after.rss_by_channel();
+  const double whole = std::max(before.rss(), 1e-300);
+  std::vector<std::string> moved;
+  for (std::size_t c = 0; c < before.channels.size() && c < after.channels.size(); ++c)
+    if (std::abs(a[c] - b[c]) > kMovedChannel * whole) moved.push_back(before.channels[c]);
+  return moved;
+}
+
+Residuals only_channels(const Residuals& residuals, const std::vector<std::string>& channels) {
+  Residuals out;
+  std::vector<int> index(residuals.channels.size(), -1);
+  for (std::size_t c = 0; c < residuals.channels.size(); ++c)
+    if (std::find(channels.begin(), channels.end(), residuals.channels[c]) != channels.end())
+      index[c] = static_cast<int>(out.channels.size()), out.channels.push_back(residuals.channels[c]);
+  for (std::size_t k = 0; k < residuals.r.size(); ++k) {
+    const int c = index[residuals.channel[k]];
+    if (c < 0) continue;
+    out.r.push_back(residuals.r[k]);
+    out.channel.push_back(c);
+    out.recording.push_back(residuals.recording[k]);
+  }
+  return out;
+}
+
+double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters, bool moved_only) {
+  if (moved_only) {
+    const std::vector<std::string> moved = moved_channels(before, after);
+    if (!moved.empty() && moved.size() < before.channels.size())
+      return delta_bic(only_channels(before, moved), only_channels(after, moved), extra_parameters);
+  }
   std::vector<double> n = effective_samples_by_channel(before);
   if (n.empty()) return 0.0;
   std::nth_element(n.begin(), n.begin() + n.size() / 2, n.end());

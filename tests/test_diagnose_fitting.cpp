@@ -74,6 +74,52 @@ TEST(Evidence, EffectiveSamplesOfAnAr1SeriesFollowItsCorrelationTime) {
   EXPECT_NEAR(n_eff, 200000.0 / 199.0, 0.3 * 200000.0 / 199.0);
 }
 
+namespace {
+
+// The pack's voltage (white noise, or a slow wander) beside the torque (white noise and a slow
+// misfit) before an effect; after it, the torque's misfit is gone and the voltage has moved by a
+// scatter of 0.1 % of the whole.
+void shaft_residuals(bool slow_voltage, lever::diagnose::Residuals& before, lever::diagnose::Residuals& after) {
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0, 1);
+  const int n = 4000;
+  before.channels = after.channels = {"battery.v", "motor.tau"};
+  for (int c = 0; c < 2; ++c)
+    for (int k = 0; k < n; ++k) {
+      const double white = noise(random), misfit = c == 1 ? 2.0 * std::sin(2 * M_PI * k / 400.0) : 0.0;
+      const double voltage = slow_voltage ? 3.0 * std::sin(2 * M_PI * k / 2000.0) + 0.1 * white : white;
+      before.r.push_back(c == 0 ? voltage : white + misfit);
+      after.r.push_back(c == 0 ? voltage * std::sqrt(1.001) : white);
+      for (auto* r : {&before, &after}) r->channel.push_back(c), r->recording.push_back(0);
+    }
+}
+
+}  // namespace
+
+TEST(Evidence, AtARecordedShaftTheEvidenceIsCountedOverTheChannelsTheEffectMoves) {
+  // Over the moved channel the BIC is that channel's own, N ln(RSS'/RSS) + ln N with N its
+  // effective samples, whatever the channel beside it; pooled, the channel the effect cannot
+  // change sets N (the median of the two) and so the evidence.
+  std::vector<double> own, pooled;
+  for (bool slow : {false, true}) {
+    lever::diagnose::Residuals before, after;
+    shaft_residuals(slow, before, after);
+    EXPECT_EQ(lever::diagnose::moved_channels(before, after), std::vector<std::string>{"motor.tau"});
+    const auto torque = [](const lever::diagnose::Residuals& r) {
+      return std::vector<double>(r.r.begin() + r.r.size() / 2, r.r.end());
+    };
+    double rss_before = 0, rss_after = 0;
+    for (double x : torque(before)) rss_before += x * x;
+    for (double x : torque(after)) rss_after += x * x;
+    const double samples = lever::diagnose::effective_samples(torque(before));
+    own.push_back(lever::diagnose::delta_bic(before, after, 1, true));
+    pooled.push_back(lever::diagnose::delta_bic(before, after, 1));
+    EXPECT_NEAR(own.back(), samples * std::log(rss_after / rss_before) + std::log(samples), 1e-9 * std::abs(own.back()));
+  }
+  EXPECT_DOUBLE_EQ(own[0], own[1]);
+  EXPECT_GT(std::abs(pooled[0] - pooled[1]), 10.0);
+}
+
 TEST(SwitchingThresholds, HysteresisLoadIsReadOffTheResidualPower) {
   // the pack warms from 28 to 36 C and cools back; a 2 kW load is on above 33 C until below 31 C
   lever::diagnose::SimulatedRecording run;
