@@ -340,34 +340,45 @@ bool has_context(const std::vector<std::string>& context, const std::string& nam
   return std::find(context.begin(), context.end(), name) != context.end();
 }
 
-// The grade of the recorded elevation in place of the Constant that drives the body's grade: one
-// parameter, the share of the recorded profile the road had (1: all of it).
-void add_grade_profile(const Model& model, const InstanceDecl& body, std::vector<Candidate>& out) {
+// The grade of the recorded elevation in place of the Constant that drives the body's grade: per
+// fitting recording, the share of its recorded profile the road had (1: all of it). Per recording,
+// because how well a log's elevation follows the road is the log's: a map's elevation can follow
+// the hills of one trip and wander by a metre or two on a flat one, and a held-out recording
+// whose elevation wanders would refute hills that are real. The held-out recordings, and any
+// fitting recording left at 0, keep the flat road.
+void add_grade_profile(const Model& model, const InstanceDecl& body, const std::vector<std::string>& recordings,
+                       std::vector<Candidate>& out) {
   const std::string v = body.name;
   const InstanceDecl* source = driver_of(model, v + ".grade");
   if (!source || source->type != "Constant") return;
   Candidate c;
   c.effect = "grade_profile";
   c.component = v;
-  c.where = "the grade of the recorded elevation under " + v + " (in place of " + source->name + ")";
-  c.parameters = {{"scale", "", 0.0, 0.0, 1.5, 0.25}};
-  set_priors(c, {1.0});
-  c.conditional = true;  // a flat held-out road neither confirms nor refutes it
+  c.where = "in how far their recorded elevation is the road's, under " + v;
+  c.per_recording = true;
+  c.conditional = true;  // a flat road neither confirms nor refutes it
+  for (const std::string& r : recordings)
+    c.parameters.push_back({"scale[" + std::filesystem::path(r).filename().string() + "]", "", 0.0, 0.0, 1.5, 0.25});
+  set_priors(c, std::vector<double>(recordings.size(), 1.0));
   const std::string replaced = source->name;
-  c.edit = [v, replaced](const std::vector<double>& x) {
+  c.edit = [v, replaced, recordings](const std::vector<double>& x) {
     EffectEdit e;
     e.removed.push_back(replaced);
-    AddedInstance grade{"fitted_grade_profile", "ElevationGrade", {{"scale", x[0]}},
-                        "lever diagnose: grade_profile, from the recording's elevation, in place of " + replaced,
+    AddedInstance grade{"fitted_grade_profile", "ElevationGrade", {{"scale", 0.0}},
+                        "lever diagnose: grade_profile, from the recording's elevation, in place of " + replaced +
+                            " (scale 0: a flat road, but while simulating the recordings named at the top)",
                         {{"channel", kElevationChannel}}};
     e.added.push_back(grade);
+    for (std::size_t k = 0; k < recordings.size(); ++k)
+      e.changed.push_back({"fitted_grade_profile", "scale", x[k], "lever diagnose: grade_profile, fitted per recording", recordings[k]});
     e.nets.push_back({"fitted_grade_profile", {"fitted_grade_profile.y", v + ".grade"}});
     e.nets.push_back({"fitted_grade_profile_v", {v + ".speed", "fitted_grade_profile.v"}});
     return e;
   };
   c.immaterial = [](const std::vector<double>& x, const EffectSize&) -> std::string {
-    if (x[0] >= kProfileShareFloor) return "";
-    return "takes " + percent_text(x[0]) + " of the recorded elevation, under " + percent_text(kProfileShareFloor);
+    const double largest = x.empty() ? 0.0 : *std::max_element(x.begin(), x.end());
+    if (largest >= kProfileShareFloor) return "";
+    return "takes at most " + percent_text(largest) + " of the recorded elevation, under " + percent_text(kProfileShareFloor);
   };
   out.push_back(std::move(c));
 }
@@ -425,7 +436,7 @@ std::vector<Candidate> candidate_library(const Model& model, const std::vector<C
     const ComponentType& type = type_of(model, i);
     if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
     if (i.type == "VehicleBody") add_body_effects(model, i, out), add_payload(model, i, recordings, held_out, out);
-    if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, out);
+    if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, recordings, out);
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);
   }

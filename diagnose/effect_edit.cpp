@@ -48,10 +48,6 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist, const std::string& r
     n.erase(std::remove_if(n.begin(), n.end(), [](const ConnectionDecl& net) { return net.ends.size() < 2; }), n.end());
   }
   const SourceLoc where{"lever diagnose", 0, 0};
-  for (const ParameterChange& p : edit.changed)
-    for (InstanceDecl& instance : netlist.components)
-      if (instance.name == p.instance && (p.recording.empty() || p.recording == recording))
-        instance.parameters[p.parameter] = generated_value(p.value, "lever diagnose");
   for (const AddedInstance& a : edit.added) {
     InstanceDecl instance;
     instance.name = a.name;
@@ -61,6 +57,11 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist, const std::string& r
     for (const auto& [name, text] : a.texts) instance.parameters[name] = generated_value(text, "lever diagnose");
     netlist.components.push_back(std::move(instance));
   }
+  // after the added instances: a value fitted per recording may be an added instance's
+  for (const ParameterChange& p : edit.changed)
+    for (InstanceDecl& instance : netlist.components)
+      if (instance.name == p.instance && (p.recording.empty() || p.recording == recording))
+        instance.parameters[p.parameter] = generated_value(p.value, "lever diagnose");
   for (const AddedNet& n : edit.nets) {
     ConnectionDecl net;
     net.name = n.name;

@@ -43,6 +43,8 @@ struct Truth {
   double regen_power = 0.0;    // [W] RegenLimit's P_max at the wheels (0: the model's own)
   double map_fix_s = 0.0;      // > 0: the log's elevation is a map's, the road's at a fix every so many
                                // seconds and linear in time between (it moves while the car stands)
+  double wander_m = 0.0;       // > 0 on a flat road: the log's elevation wanders by so many metres
+                               // either side over the distance driven, as a map's does on a flat trip
 };
 
 // The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
@@ -115,7 +117,7 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
       fix_z.push_back(hill_elevation(s.column("body.s")[k]));
     }
   const auto logged_elevation = [&](std::size_t k) {
-    if (!hill) return 500.0;
+    if (!hill) return 500.0 + truth.wander_m * std::sin(2.0 * M_PI * s.column("body.s")[k] / 800.0);
     if (fix_time.empty()) return hill_elevation(s.column("body.s")[k]);
     const std::size_t j = std::upper_bound(fix_time.begin(), fix_time.end(), s.time()[k]) - fix_time.begin();
     if (j >= fix_time.size()) return fix_z.back();
@@ -256,7 +258,7 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   ASSERT_FALSE(heater.empty()) << run.out;
   ASSERT_FALSE(grade.empty()) << run.out;
   // whichever came first, each as refitted together with the other
-  EXPECT_NEAR(json_number(grade, {"parameters", "scale"}), 1.0, 0.15) << run.out;
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale[winter.csv]"}), 1.0, 0.15) << run.out;
   EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
   EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
   const std::string revised = read_file(dir.file("out/model_revised.toml"));
@@ -320,7 +322,27 @@ TEST(DiagnoseLogs, AHillLoggedFromAMapIsFoundOverTheDistanceDriven) {
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   const std::string grade = found_effect(json, "grade_profile");
   ASSERT_FALSE(grade.empty()) << run.out;
-  EXPECT_NEAR(json_number(grade, {"parameters", "scale"}), 1.0, 0.15) << run.out;
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale[hilly.csv]"}), 1.0, 0.15) << run.out;
+}
+
+// How well a log's elevation follows the road is the log's own: two fitting logs, one on the
+// hills, one on a flat road whose logged elevation wanders by 2 m (grades of up to 1.6 % the road
+// does not have), and a held-out log whose elevation wanders the same way. The hills are taken
+// from the first log's elevation at their own scale, none from the second's, and the held-out
+// log, which keeps the flat road, cannot refute them.
+TEST(DiagnoseLogs, EachLogsElevationIsTakenAsFarAsItsOwnTorqueAndAccelerometerBearItOut) {
+  const ScratchDirectory dir;
+  const TruthLog hilly = make_log(dir, "hilly", "udds", 500, {.hill = true});
+  const TruthLog wander = make_log(dir, "wander", "hwfet", 300, {.wander_m = 2.0});
+  const TruthLog held = make_log(dir, "held", "udds", 300, {.wander_m = 2.0});
+  const auto run = diagnose_i3(dir, {"--recording", hilly.log, "--recording", wander.log, "--holdout", held.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  const std::string grade = found_effect(json, "grade_profile");
+  ASSERT_FALSE(grade.empty()) << run.out;
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale[hilly.csv]"}), 1.0, 0.15) << run.out;
+  EXPECT_NEAR(json_number(grade, {"parameters", "scale[wander.csv]"}), 0.0, 0.15) << run.out;
+  EXPECT_NE(run.out.find("fitted per recording"), std::string::npos) << run.out;
 }
 
 // A map that says the torque column must not drive the shaft (`drive_shaft = false`: a torque the
