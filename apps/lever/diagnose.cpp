@@ -99,8 +99,8 @@ void print_verdict(const diagnose::Diagnosis& d) {
   }
   for (const diagnose::FoundEffect& f : d.found) {
     std::cout << "  " << f.verdict.effect << " as refitted with the others:";
-    for (const diagnose::FittedParameter& p : f.verdict.parameters)
-      if (p.fitted) std::cout << " " << p.name << " = " << figure(p.value) << (p.unit.empty() ? "" : " " + p.unit);
+    for (const diagnose::FittedParameter& p : f.verdict.parameters)  // the fixed ones too: kept as an earlier round left them
+      std::cout << " " << p.name << " = " << figure(p.value) << (p.unit.empty() ? "" : " " + p.unit) << (p.fitted ? "" : " (fixed)");
     std::cout << "; energy";
     for (const auto& [file, joules] : f.energy_J) std::cout << " " << file << " " << figure(joules / 1e6) << " MJ";
     std::cout << "\n";
