@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# lever diagnose on the real BMW i3 trips with a known effect concealed in them (bench/i3_conceal.py
+# writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
+# wavelength, and a 150 kg payload. Each concealed trip is fitted with the other trip, as
+# recorded, held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
+#
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 40 min CPU
+set -euo pipefail
+cd "$(dirname "$0")/.."
+data=${DATA:-../shared/data/bmw_i3}
+out=${1:-/tmp/i3_concealed}
+jobs=${JOBS:-1}
+mkdir -p "$out"
+
+# name, trip, held-out trip, what bench/i3_conceal.py adds
+cases="A26_hills15 TripA26 TripB30 --hills=15
+B30_hills15 TripB30 TripA26 --hills=15
+A26_hills5 TripA26 TripB30 --hills=5
+B30_payload150 TripB30 TripA26 --payload=150"
+
+run_case() {
+  local name=$1 trip=$2 held=$3 effect=$4
+  python3 bench/i3_conceal.py "$data/$trip.csv" "$out/$name.csv" "$effect" > "$out/$name.conceal.txt"
+  /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" build/lever diagnose models/bmw_i3.toml \
+    --map models/maps/bmw_i3_log.toml --recording "$out/$name.csv" --holdout "$data/$held.csv" \
+    --report "$out/$name" > "$out/$name.log" 2>&1
+  {
+    echo "== $name: $(cat "$out/$name.conceal.txt"); held out $held"
+    grep -E "^verdict|^  The |^then|as refitted|^after|^  held out|diagnose:|^  PASS|^  fail +(grade_profile|payload|mass_error)" "$out/$name.log"
+  } > "$out/$name.summary.txt"
+}
+export -f run_case
+export data out
+
+echo "$cases" | xargs -P "$jobs" -L 1 bash -c 'run_case "$@"' _
+for name in $(echo "$cases" | cut -d' ' -f1); do cat "$out/$name.summary.txt"; done
