@@ -167,7 +167,12 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   for (Candidate& c : library) c = refitting_earlier(c, earlier);
   for (const Candidate& c : library)
     if (c.edit) total += static_cast<int>(c.parameters.size()) + 3;
-  const FitSetup setup{fitting, sigma, base_runs, baseline, tick, split};
+  // The evidence over the moved channels (delta_bic) is checked by the held-out gain over the same
+  // channels; with no held-out recording it stays pooled. Fitted on both real trips and none held
+  // out, it let a regeneration cap judged by the torque alone in, and the motors' loss level after
+  // it, which refitted the heater to 3.83 MJ (+21 %) and gave the summer trip 0.33 MJ of cooling.
+  const bool moved_evidence = split && !holdout.empty();
+  const FitSetup setup{fitting, sigma, base_runs, baseline, tick, moved_evidence};
 
   struct Scored {
     Candidate candidate;
@@ -221,8 +226,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     r.parameters = reported(c, s.fit);
     int k = 0;
     for (bool a : s.fit.active) k += a;
-    r.delta_bic = delta_bic(baseline, s.fit.residuals, k, split);
-    r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k, split);
+    r.delta_bic = delta_bic(baseline, s.fit.residuals, k, moved_evidence);
+    r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k, moved_evidence);
     for (std::size_t j = 0; j < c.parameters.size(); ++j)
       if (c.parameters[j].prior > 0 && s.fit.active[j])
         r.prior_penalty += std::pow((s.fit.values[j] - c.parameters[j].none) / c.parameters[j].prior, 2);
