@@ -26,7 +26,8 @@ Plain Python, no numpy.
 """
 import argparse
 import math
-import os
+
+from i3_log import column, read_log, write_log
 
 G = 9.80665
 MASS = 1417.5             # kg, the model's EPA test weight
@@ -67,14 +68,10 @@ def main():
     parser.add_argument("--wavelength", type=float, default=2000.0, help="distance from one crest to the next, m")
     args = parser.parse_args()
 
-    with open(args.trip, encoding="latin-1", newline="") as f:
-        lines = f.read().splitlines()
-    header = lines[0].split(";")
-    rows = [line.split(";") for line in lines[1:] if line]
-    col = {name: k for k, name in enumerate(header)}
-    t_k, v_k, z_k = col["Time [s]"], col["Velocity [km/h]"], col["Elevation [m]"]
-    a_k, tau_k = col["Longitudinal Acceleration [m/s^2]"], col["Motor Torque [Nm]"]
-    u_k, i_k, soc_k = col["Battery Voltage [V]"], col["Battery Current [A]"], col["SoC [%]"]
+    header, rows = read_log(args.trip)
+    t_k, v_k, z_k = column(header, "Time"), column(header, "Velocity"), column(header, "Elevation")
+    a_k, tau_k = column(header, "Longitudinal Acceleration"), column(header, "Motor Torque")
+    u_k, i_k, soc_k = column(header, "Battery Voltage"), column(header, "Battery Current"), column(header, "SoC")
 
     t = [float(r[t_k]) for r in rows]
     v = [float(r[v_k]) / 3.6 for r in rows]
@@ -106,12 +103,7 @@ def main():
         r[i_k] = shifted(r[i_k], -d_amps, 2)
         r[u_k] = shifted(r[u_k], -R_PACK * d_amps, 2)
         r[soc_k] = shifted(r[soc_k], -100.0 * charge / Q_PACK_AS)  # TripB30 lacks two SoC samples: they stay missing
-    tmp = args.out + ".tmp"
-    with open(tmp, "w", encoding="latin-1", newline="") as f:
-        f.write(";".join(header) + "\n")
-        for r in rows:
-            f.write(";".join(r) + "\n")
-    os.replace(tmp, args.out)
+    write_log(args.out, header, rows)
     print(f"{args.trip}: {args.payload:g} kg and hills of {args.hills:g} m concealed, "
           f"{energy / 1e6:.3f} MJ more out of the pack, {charge / 3600:.2f} Ah -> {args.out}")
 

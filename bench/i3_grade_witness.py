@@ -15,25 +15,20 @@ Per trip it prints
     taken off), beside a constant excess and a v^2 term.
 Plain Python 3, no packages."""
 import bisect
-import csv
 import math
 import sys
+
+from i3_log import column, read_log
 
 MASS, R_WHEEL, RATIO = 1417.5, 0.339, 9.665  # models/bmw_i3.toml
 M_EFF = MASS + 3.26 / R_WHEEL**2 + 0.033 * RATIO**2 / R_WHEEL**2
 G = 9.81
 
 
-def column(header, prefix):
-    return next(i for i, h in enumerate(header) if h.startswith(prefix))
-
-
 def load(path):
-    with open(path, encoding="latin-1") as f:
-        rows = list(csv.reader(f, delimiter=";"))
-    h = rows[0]
-    cols = [column(h, p) for p in ("Time", "Velocity", "Elevation", "Motor Torque", "Longitudinal Acceleration")]
-    data = [[float(r[c]) if r[c] else float("nan") for c in cols] for r in rows[1:] if r]
+    header, rows = read_log(path)
+    cols = [column(header, p) for p in ("Time", "Velocity", "Elevation", "Motor Torque", "Longitudinal Acceleration")]
+    data = [[float(r[c]) if r[c] else float("nan") for c in cols] for r in rows]
     t, v, z, tau, ax = (list(x) for x in zip(*data))
     return t, [x / 3.6 for x in v], z, tau, ax
 
