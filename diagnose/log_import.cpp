@@ -7,7 +7,6 @@
 
 #include "core/name_list.hpp"
 #include "diagnose/close_names.hpp"
-#include "diagnose/lowpass.hpp"
 
 namespace lever::diagnose {
 namespace {
@@ -223,9 +222,6 @@ Recording read_mapped_recording(const std::string& log_path, const LogMap& map) 
     layout.context.push_back(std::move(conversion));
   }
   table::read_rows(in, header.line, layout, rec);
-  for (auto* columns : {&rec.columns, &rec.context})
-    for (RecordingColumn& c : *columns)
-      if (c.lowpass_s > 0.0) c.values = zero_phase_lowpass(rec.time, c.values, c.lowpass_s);
   return rec;
 }
 

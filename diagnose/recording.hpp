@@ -20,7 +20,8 @@ struct RecordingColumn {
   int header_column = 0;  // 1-based position in the CSV, for messages
   std::vector<double> values;  // SI, one per time; NaN where the cell was empty or NaN
   // > 0: compared as low-passed with this time constant [s] (lowpass.hpp): `values` are filtered
-  // when read, the simulation before it is compared.
+  // once the recording's defects are excluded (read_checked_recording), the simulation before it
+  // is compared.
   double lowpass_s = 0.0;
   // A machine's measured torque (M.tau) drives its shaft (shaft_from_recording.hpp) unless the
   // column map says `drive_shaft = false`: then it is only compared.

@@ -243,7 +243,16 @@ Excursion excursion_at(const std::vector<double>& x, std::size_t k, std::size_t 
   return Excursion{height, jump_in, std::abs(after - before), outside};
 }
 
-// A spike: 1 or 2 samples more than 8 local sigmas away from both neighbours, back within 3 sigmas
+// How many local sigmas a spike stands out by. A column the map low-passes (an accelerometer
+// under the car's vibration) is compared filtered: a sample's excursion there moves the compared
+// value by about sqrt(step / (2 tau)) of what it moves the filtered noise, so the same 8 sigmas
+// are asked of it as compared. A 10-sigma jolt of the i3's accelerometer on a bump is physics
+// the filter was asked to take away; a corrupted sample hundreds of sigmas out is not.
+double spike_sigmas(const RecordingColumn& column, double step) {
+  return kSpikeSigmas * std::max(1.0, std::sqrt(2.0 * column.lowpass_s / step));
+}
+
+// A spike: 1 or 2 samples more than 8 local sigmas (spike_sigmas) away from both neighbours, back within 3 sigmas
 // (or a quarter of the spike's height, where the channel ramps: a voltage moving 0.5 V a sample)
 // of the level before right after, the neighbours themselves as close to theirs. Fast channels
 // (current, torque) do jump by many sigmas, but a real load change stays changed for longer than
@@ -253,14 +262,15 @@ std::vector<RecordingDefect> find_spikes(const RecordingColumn& column, const st
   std::vector<RecordingDefect> spikes;
   const std::vector<double>& x = column.values;
   if (profile.typical_step <= 0) return spikes;
-  const std::size_t half_window = samples_in(kSpikeWindowSeconds, median_time_step(time));
+  const double step = median_time_step(time), sigmas = spike_sigmas(column, step);
+  const std::size_t half_window = samples_in(kSpikeWindowSeconds, step);
   for (std::size_t k = 1; k + 1 < x.size(); ++k) {
     for (std::size_t width = 1; width <= 2; ++width) {
       const Excursion e = excursion_at(x, k, width);
-      if (e.height <= kSpikeSigmas * profile.typical_step) continue;  // cheap test before the local scale
+      if (e.height <= sigmas * profile.typical_step) continue;  // cheap test before the local scale
       const double sigma = local_scale(x, k, half_window, profile.typical_step);
       const double level = std::max(kSpikeReturnSigmas * sigma, kSpikeReturnShare * e.height);
-      if (e.height <= kSpikeSigmas * sigma || e.back > level || !(e.outside <= level)) continue;
+      if (e.height <= sigmas * sigma || e.back > level || !(e.outside <= level)) continue;
       spikes.push_back(defect_over(column, "spike", time, k, k + width,
                                    std::to_string(width) + (width == 1 ? " sample jumps " : " samples jump ") +
                                        change_text(column, e.away) + " away and straight back, " +
@@ -289,30 +299,42 @@ std::vector<Span> straight_stretches(const std::vector<double>& x, double tolera
 }
 
 // Whether x[first..last] (present: they closed a straight stretch) is a line drawn between its two
-// ends: a slope of at least one resolution per sample, and every sample within the tolerance of
-// the chord. Slower, rounding turns any drift into a staircase that looks straight whatever made
-// it (a parked car's current creeping by 0.01 A in 20 s); a quiet signal that wanders by a step or
-// two passes the second differences but not the chord. A stretch that does not move at all is a
-// constant, the stuck rule's.
-bool is_chord(const std::vector<double>& x, std::size_t first, std::size_t last, const ChannelProfile& profile) {
+// ends: every sample within the tolerance of the chord, at a slope of at least one resolution per
+// sample. Slower, rounding turns any drift into a staircase that looks straight whatever made it
+// (a parked car's current creeping by 0.01 A in 20 s), so a slower chord counts only where the car
+// drives all along it (`driving`) and its ends are more than the tolerance apart: there a noisy
+// channel does not creep, and a speed filled between 47.1 and 45.4 km/h over 20 s is a logger's.
+// A quiet signal that wanders by a step or two passes the second differences but not the chord; a
+// stretch that does not move at all is a constant, the stuck rule's.
+bool is_chord(const std::vector<double>& x, std::size_t first, std::size_t last, const ChannelProfile& profile,
+              bool driving) {
   const double slope = (x[last] - x[first]) / double(last - first);
-  if (std::abs(slope) < profile.resolution) return false;
+  const bool slow = std::abs(slope) < profile.resolution;
+  if (slow && (!driving || std::abs(x[last] - x[first]) <= profile.tolerance)) return false;
   for (std::size_t k = first + 1; k < last; ++k)
     if (std::abs(x[k] - (x[first] + slope * double(k - first))) > profile.tolerance) return false;
   return true;
 }
 
+// Whether the car drives at every sample of [first, last] (never when no column says it moves).
+bool drives_throughout(const std::vector<bool>& moving, std::size_t first, std::size_t last) {
+  if (moving.empty()) return false;
+  return std::all_of(moving.begin() + std::ptrdiff_t(first), moving.begin() + std::ptrdiff_t(last) + 1,
+                     [](bool m) { return m; });
+}
+
 // The samples [b, e) of a straight stretch that a chord fills: the whole stretch, else the longest
 // with up to 2 samples dropped at either end (real samples next to a filled line continue it
 // within the tolerance now and then); empty when no chord fits.
-Span filled_part(const std::vector<double>& x, Span stretch, const ChannelProfile& profile) {
+Span filled_part(const std::vector<double>& x, Span stretch, const ChannelProfile& profile,
+                 const std::vector<bool>& moving) {
   constexpr std::size_t kTrim = 2;
   Span best{0, 0};
   for (std::size_t front = 0; front <= kTrim; ++front)
     for (std::size_t back = 0; back <= kTrim; ++back) {
       const std::size_t b = stretch.first + front, e = stretch.second - std::min(back, stretch.second);
       if (e <= b + 1 || e - b <= best.second - best.first) continue;
-      if (is_chord(x, b - 1, e, profile)) best = {b, e};
+      if (is_chord(x, b - 1, e, profile, drives_throughout(moving, b - 1, e))) best = {b, e};
     }
   return best;
 }
@@ -349,7 +371,7 @@ bool noisy_around(const std::vector<double>& x, std::size_t first, std::size_t l
 // has 1 s straight pieces) sets its own, longer, usual stretch. The stretch must also be a chord
 // between its ends, and the channel noisy over 3 s either side of it (is_chord, noisy_around).
 std::vector<RecordingDefect> find_interpolated(const RecordingColumn& column, const std::vector<double>& time,
-                                               const ChannelProfile& profile) {
+                                               const ChannelProfile& profile, const std::vector<bool>& moving) {
   std::vector<RecordingDefect> found;
   if (!profile.noisy) return found;
   const std::vector<double>& x = column.values;
@@ -364,7 +386,7 @@ std::vector<RecordingDefect> find_interpolated(const RecordingColumn& column, co
   const std::size_t around = samples_in(kInterpolatedSeconds, step);
   for (const auto& stretch : stretches) {
     if (double(stretch.second - stretch.first) < shortest) continue;
-    const auto [b, e] = filled_part(x, stretch, profile);
+    const auto [b, e] = filled_part(x, stretch, profile, moving);
     if (double(e - b) < shortest || !noisy_around(x, b - 1, e, around, profile.resolution)) continue;
     found.push_back(defect_over(column, "interpolated", time, b, e,
                                 "a straight line from " + level_text(column, x[b - 1]) + " to " +
@@ -466,7 +488,7 @@ void find_channel_defects(const RecordingColumn& column, const std::vector<doubl
   const ChannelProfile profile = profile_channel(column.values);
   std::vector<RecordingDefect> found = find_spikes(column, time, profile);
   if (judge_shape) {
-    const std::vector<RecordingDefect> lines = find_interpolated(column, time, profile);
+    const std::vector<RecordingDefect> lines = find_interpolated(column, time, profile, moving);
     const std::vector<RecordingDefect> stuck = find_stuck(column, time, profile, moving);
     found.insert(found.end(), lines.begin(), lines.end());
     found.insert(found.end(), stuck.begin(), stuck.end());

@@ -2,6 +2,7 @@
 
 #include "diagnose/generated_value.hpp"
 #include "diagnose/log_import.hpp"
+#include "diagnose/lowpass.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,15 +30,24 @@ std::vector<double> Residuals::rss_by_recording(int recordings) const {
   return s;
 }
 
+Recording read_checked_recording(const std::string& path, const LogMap* map, std::vector<RecordingDefect>& defects) {
+  Recording recording = map ? read_mapped_recording(path, *map) : read_recording(path);
+  defects = find_defects(recording);
+  exclude_defects(recording, defects);
+  for (auto* columns : {&recording.columns, &recording.context})
+    for (RecordingColumn& c : *columns)
+      if (c.lowpass_s > 0.0) c.values = zero_phase_lowpass(recording.time, c.values, c.lowpass_s);
+  return recording;
+}
+
 RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string>& paths, const std::string& map_path)
     : model_path_(std::move(model_path)), threads_(std::max(1u, std::thread::hardware_concurrency())) {
   const std::optional<LogMap> map = map_path.empty() ? std::nullopt : std::optional<LogMap>(read_log_map(map_path));
   for (const std::string& p : paths) {
-    recordings_.push_back(map ? read_mapped_recording(p, *map) : read_recording(p));
     // Before anything reads the recording: a defect's samples are missing for the start inferred
     // here, every fit and every figure.
-    defects_.push_back(find_defects(recordings_.back()));
-    exclude_defects(recordings_.back(), defects_.back());
+    defects_.emplace_back();
+    recordings_.push_back(read_checked_recording(p, map ? &*map : nullptr, defects_.back()));
     starts_.push_back(soc_start_from_voltage(model_path_, recordings_.back()));
   }
 }

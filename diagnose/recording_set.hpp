@@ -10,6 +10,7 @@
 #include "diagnose/recording.hpp"
 #include "diagnose/recording_defects.hpp"
 #include "diagnose/effect_edit.hpp"
+#include "diagnose/log_map.hpp"
 #include "diagnose/simulated_recording.hpp"
 #include "diagnose/start_from_voltage.hpp"
 
@@ -25,6 +26,12 @@ struct Residuals {
   std::vector<double> rss_by_channel() const;
   std::vector<double> rss_by_recording(int recordings) const;
 };
+
+// A recording as a diagnosis compares it: read (through the column map `map` when given), its
+// defects found in the samples as written and set missing (recording_defects.hpp), then its
+// `lowpass` columns filtered, the filter passing over the missing samples: a spike or a filled
+// stretch would otherwise be smeared into its neighbours, and hidden from the defect rules.
+Recording read_checked_recording(const std::string& path, const LogMap* map, std::vector<RecordingDefect>& defects);
 
 class RecordingSet {
  public:

@@ -205,16 +205,22 @@ TEST(LogImport, AnOptionalColumnALogLacksIsLeftOutWithANote) {
                    .drive_shaft);
 }
 
-// `lowpass`: the column is read filtered (a time with its unit, or seconds), the others as written.
-TEST(LogImport, ALowpassColumnIsReadFiltered) {
+// `lowpass` (a time with its unit, or seconds): the column is read as written, and filtered once
+// its recording defects are excluded (read_checked_recording); the others stay as written.
+TEST(LogImport, ALowpassColumnIsFilteredAfterReading) {
   const ScratchDirectory dir;
   const LogMap map = read_log_map(write(dir, "map.toml",
                                         "[log]\ntime = \"Time [s]\"\n[columns]\n"
                                         "\"body.v\" = { column = \"Velocity [km/h]\" }\n"
                                         "\"body.a_long\" = { column = \"Longitudinal Acceleration [m/s^2]\", lowpass = \"0.1 min\" }\n"));
-  const Recording rec = read_mapped_recording(
-      write(dir, "log.csv", "Time [s];Velocity [km/h];Longitudinal Acceleration [m/s^2]\n0;0;0\n6;36;1\n"), map);
-  EXPECT_DOUBLE_EQ(column(rec, "body.a_long").lowpass_s, 6.0);
+  const std::string log =
+      write(dir, "log.csv", "Time [s];Velocity [km/h];Longitudinal Acceleration [m/s^2]\n0;0;0\n6;36;1\n");
+  const Recording as_written = read_mapped_recording(log, map);
+  EXPECT_DOUBLE_EQ(column(as_written, "body.a_long").lowpass_s, 6.0);
+  EXPECT_DOUBLE_EQ(column(as_written, "body.a_long").values[1], 1.0);
+  std::vector<lever::diagnose::RecordingDefect> defects;
+  const Recording rec = lever::diagnose::read_checked_recording(log, &map, defects);
+  EXPECT_TRUE(defects.empty());
   const double a = 1.0 - std::exp(-1.0);  // one step of 6 s at 6 s, forward then backward
   EXPECT_NEAR(column(rec, "body.a_long").values[1], a, 1e-12);
   EXPECT_NEAR(column(rec, "body.a_long").values[0], a * (1.0 - a), 1e-12);

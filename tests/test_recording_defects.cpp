@@ -11,6 +11,9 @@
 #include <random>
 
 #include "core/units.hpp"
+#include "diagnose/log_import.hpp"
+#include "diagnose/log_map.hpp"
+#include "diagnose/lowpass.hpp"
 #include "diagnose/recording_defects.hpp"
 #include "diagnose/recording_set.hpp"
 #include "support/run_lever.hpp"
@@ -278,6 +281,84 @@ TEST(RecordingDefects, AVoltageStuckWhileTheCarDrivesIsFound) {
   const std::size_t first = index_at(420), end = index_at(440);
   std::fill(voltage.begin() + std::ptrdiff_t(first), voltage.begin() + std::ptrdiff_t(end), voltage[first]);
   expect_found(find_defects(rec), "stuck", "battery.v", 420.0, 439.9);
+}
+
+// A fill between two close values is slower than one resolution per sample: rounded, it is a
+// staircase, which any slow drift also makes. While the car drives a noisy channel does not draw
+// one, so it counts there; standing, it does not.
+TEST(RecordingDefects, AFillSlowerThanAResolutionPerSampleIsFoundWhereTheCarDrivesOnly) {
+  Recording rec = clean_trip(14);
+  std::vector<double>& speed = values(rec, "body.v");
+  const double quantum = 0.01 / 3.6;  // m/s: the speed logged in 0.01 km/h
+  // cruising at 90 +- 6 km/h: the first 20 s stretch whose ends are 0.3 to 1.5 km/h apart
+  std::size_t first = index_at(300);
+  const std::size_t length = index_at(20);
+  while (std::abs(speed[first + length] - speed[first - 1]) < 0.3 / 3.6 ||
+         std::abs(speed[first + length] - speed[first - 1]) > 1.5 / 3.6)
+    ASSERT_LT(++first, index_at(500));
+  fill_by_interpolation(speed, first, first + length, quantum);
+  // standing (120-180 s), a current the heater's control keeps noisy, but for 20 s creeping by
+  // rounding from 1.5 A to 1.8 A
+  std::mt19937 rng(14);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<double>& current = values(rec, "battery.i");
+  for (std::size_t k = index_at(121); k < index_at(179); ++k) current[k] = quantized(1.5 + 1.2 * normal(rng), 0.1);
+  current[index_at(140) - 1] = 1.5;
+  current[index_at(160)] = 1.8;
+  fill_by_interpolation(current, index_at(140), index_at(160), 0.1);
+  const auto defects = find_defects(rec);
+  expect_found(defects, "interpolated", "body.v", rec.time[first], rec.time[first + length - 1]);
+  EXPECT_TRUE(of_kind(defects, "interpolated", "battery.i").empty()) << describe(defects);
+}
+
+// A column the map low-passes (the accelerometer) is compared filtered: a jolt of ten local sigmas
+// is its vibration, a corrupted sample hundreds of sigmas out is a defect, and a filled stretch
+// is found in the samples as written, before the filter would smooth it into its neighbours.
+TEST(RecordingDefects, ALowPassedChannelIsCheckedAsWrittenAndFilteredWithoutItsDefects) {
+  const lever::test::ScratchDirectory dir;
+  const std::string log = dir.file("trip.csv"), map_path = dir.file("map.toml");
+  {
+    std::ofstream(map_path) << "[log]\ntime = \"t [s]\"\n[columns]\n\"body.v\" = { column = \"v [km/h]\" }\n"
+                               "\"body.a_long\" = { column = \"a [m/s^2]\", lowpass = \"10 s\" }\n";
+    std::ofstream out(log);
+    out << "t [s],v [km/h],a [m/s^2]\n";
+    std::mt19937 rng(15);
+    std::normal_distribution<double> normal(0, 1);
+    for (std::size_t k = 0; k * kStep <= 400; ++k) {
+      const double t = double(k) * kStep, v = true_speed(t + 200);  // cruising at 90 +- 6 km/h
+      double a = 0.02 * std::sin(t / 30) + 0.15 * normal(rng);
+      if (k == index_at(100)) a += 1.5;  // a bump: ten sigmas for one sample
+      if (k == index_at(200)) a += 40;   // a corrupted sample
+      out << t << "," << quantized(v + 0.08 * normal(rng), 0.01) << "," << quantized(a, 0.01) << "\n";
+    }
+  }
+  const lever::diagnose::LogMap map = lever::diagnose::read_log_map(map_path);
+  Recording written = lever::diagnose::read_mapped_recording(log, map);
+  fill_by_interpolation(values(written, "body.a_long"), index_at(300), index_at(320), 0.01);
+  {
+    std::ofstream out(log);  // the filled stretch written back, as the logger would have
+    out << "t [s],v [km/h],a [m/s^2]\n";
+    for (std::size_t k = 0; k < written.time.size(); ++k)
+      out << written.time[k] << "," << values(written, "body.v")[k] * 3.6 << "," << values(written, "body.a_long")[k] << "\n";
+  }
+  written = lever::diagnose::read_mapped_recording(log, map);
+  std::vector<RecordingDefect> defects;
+  const Recording checked = lever::diagnose::read_checked_recording(log, &map, defects);
+  EXPECT_EQ(defects.size(), 2u) << describe(defects);
+  expect_found(defects, "spike", "body.a_long", 200.0, 200.0);
+  expect_found(defects, "interpolated", "body.a_long", 300.0, 319.9);
+  // filtered as if the defects' samples had never been written
+  exclude_defects(written, defects);
+  const std::vector<double> expected =
+      lever::diagnose::zero_phase_lowpass(written.time, values(written, "body.a_long"), 10.0);
+  const std::vector<double>& got = checked.find("body.a_long")->values;
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k)
+    if (!std::isnan(expected[k])) {
+      EXPECT_NEAR(got[k], expected[k], 1e-12) << "at " << written.time[k];
+    }
+  EXPECT_TRUE(std::isnan(got[index_at(200)]));
+  EXPECT_NEAR(got[index_at(200) + 1], got[index_at(200) - 1], 0.05);  // the 40 m/s^2 never reached it
 }
 
 TEST(RecordingDefects, ALogColumnFeedingTheDriveAndTheSpeedIsReportedOnceAndExcludedInBoth) {
