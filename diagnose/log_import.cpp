@@ -219,6 +219,7 @@ Recording read_mapped_recording(const std::string& log_path, const LogMap& map) 
     if (entry.optional && match_header(header, entry.column).cells.empty()) continue;
     table::CellConversion conversion;
     rec.context.push_back(mapped_column(header, entry, "[context]", conversion));
+    rec.mapped_from[entry.key] = MappedFrom{header.cells[conversion.cell], entry.where};
     layout.context.push_back(std::move(conversion));
   }
   table::read_rows(in, header.line, layout, rec);

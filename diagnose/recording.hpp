@@ -42,7 +42,7 @@ struct Recording {
   // Recorded signals no model variable names (a map's [context], named by its keys), SI, one value
   // per time: carried for effects that may use them, never compared with the model.
   std::vector<RecordingColumn> context;
-  std::map<std::string, MappedFrom> mapped_from;  // per column name; empty for lever's own recordings
+  std::map<std::string, MappedFrom> mapped_from;  // per column and context name; empty for lever's own recordings
 
   const RecordingColumn* find(const std::string& name) const;
   const RecordingColumn* find_context(const std::string& name) const;

@@ -368,6 +368,30 @@ TEST(LogImport, SimulateDrivesTheCycleFromTheMappedVelocity) {
   EXPECT_NEAR(table.column("cycle.s_target").back(), 100.0, 1e-4);
 }
 
+// lever check-log reads a log as diagnose does: what each channel is read from, and the defects
+// (here a logger that stopped for 3 s) that diagnose would exclude.
+TEST(LogImport, CheckLogListsTheChannelsReadAndTheDefectsDiagnoseWouldExclude) {
+  const ScratchDirectory dir;
+  std::string log = kTrip.substr(0, kTrip.find("\r\n") + 2);
+  for (int k = 0; k < 40; ++k) {
+    const double t = k < 20 ? 0.1 * k : 5.0 + 0.1 * (k - 20);  // no sample from 1.9 s to 5.0 s
+    log += std::to_string(t) + ";" + std::to_string(30 + k % 3) + ";576;40;0;390;-12.5;19.5;86.1;89.5;22\r\n";
+  }
+  const auto run = run_lever({"check-log", "--map", source_path("models/maps/bmw_i3_log.toml"), write(dir, "trip.csv", log)});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "trip.csv: 40 samples, 0.0-6.9 s")) << run.out;
+  EXPECT_TRUE(contains(run.out, "battery.i                100.0 % present  <- 'Battery Current [A]' in A")) << run.out;
+  EXPECT_TRUE(contains(run.out, "context  elevation")) << run.out;
+  EXPECT_TRUE(contains(run.out, "trip.csv: 1 recording defect excluded")) << run.out;
+  EXPECT_TRUE(contains(run.out, "time: gap 1.9-5.0 s")) << run.out;
+  EXPECT_TRUE(contains(run.err, "lacks the optional column 'Longitudinal Acceleration [m/s^2]'")) << run.err;
+
+  const auto bad = run_lever({"check-log", "--map", source_path("models/maps/bmw_i3_log.toml"),
+                              write(dir, "short.csv", "Time [s];Velocity [km/h]\n0;0\n0.1;1\n")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "short.csv:1")) << bad.err;
+}
+
 TEST(LogImportErrors, AMissingColumnExitsWithTwoFromTheCommandLine) {
   const ScratchDirectory dir;
   const std::string log = write(dir, "ramp.csv", kRamp);
