@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # lever diagnose on the real BMW i3 trips with a known effect concealed in them (bench/i3_conceal.py
 # writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
-# wavelength, and a 150 kg payload. Each concealed trip is fitted with the other trip, as
-# recorded, held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
+# wavelength, a 150 kg payload and an 800 W electrical load (an air conditioning). Each concealed
+# trip is fitted with the other trip, as recorded, held out. Needs ../shared/data/bmw_i3 (or
+# DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 40 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 45 min CPU
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
@@ -16,7 +17,8 @@ mkdir -p "$out"
 cases="A26_hills15 TripA26 TripB30 --hills=15
 B30_hills15 TripB30 TripA26 --hills=15
 A26_hills5 TripA26 TripB30 --hills=5
-B30_payload150 TripB30 TripA26 --payload=150"
+B30_payload150 TripB30 TripA26 --payload=150
+A26_load800 TripA26 TripB30 --load=800"
 
 run_case() {
   local name=$1 trip=$2 held=$3 effect=$4
@@ -26,7 +28,7 @@ run_case() {
     --report "$out/$name" > "$out/$name.log" 2>&1
   {
     echo "== $name: $(cat "$out/$name.conceal.txt"); held out $held"
-    grep -E "^verdict|^  The |^then|as refitted|^after|^  held out|diagnose:|^  PASS|^  fail +(grade_profile|payload|mass_error)" "$out/$name.log"
+    grep -E "^verdict|^  The |^then|as refitted|^after|^  held out|diagnose:|^  PASS|^  fail +(grade_profile|payload|mass_error|constant_load|ambient_load)" "$out/$name.log"
   } > "$out/$name.summary.txt"
 }
 export -f run_case

@@ -19,6 +19,7 @@ import math
 import sys
 
 from i3_log import column, read_log
+from least_squares import least_squares
 
 MASS, R_WHEEL, RATIO = 1417.5, 0.339, 9.665  # models/bmw_i3.toml
 M_EFF = MASS + 3.26 / R_WHEEL**2 + 0.033 * RATIO**2 / R_WHEEL**2
@@ -41,19 +42,6 @@ def lowpass(t, x, tau):  # forward then backward first-order, as diagnose/lowpas
             state = y[k] if state is None else state + (1 - math.exp(-abs(t[k] - last) / tau)) * (y[k] - state)
             last, y[k] = t[k], state
     return y
-
-
-def least_squares(rows, y):
-    p = len(rows[0])
-    a = [[sum(r[i] * r[j] for r in rows) for j in range(p)] for i in range(p)]
-    b = [sum(r[i] * yy for r, yy in zip(rows, y)) for i in range(p)]
-    for i in range(p):
-        for r in range(p):
-            if r != i:
-                f = a[r][i] / a[i][i]
-                a[r] = [a[r][c] - f * a[i][c] for c in range(p)]
-                b[r] -= f * b[i]
-    return [b[i] / a[i][i] for i in range(p)]
 
 
 def report(path):
