@@ -76,11 +76,25 @@ Residuals only_channels(const Residuals& residuals, const std::vector<std::strin
   return out;
 }
 
+double delta_bic_by_channel(const Residuals& before, const Residuals& after, int extra_parameters) {
+  const std::vector<double> n = effective_samples_by_channel(before), b = before.rss_by_channel(),
+                            a = after.rss_by_channel();
+  const double tiny = 1e-300;
+  double sum = 0.0, samples = 0.0;
+  for (std::size_t c = 0; c < before.channels.size(); ++c) {
+    const auto at = std::find(after.channels.begin(), after.channels.end(), before.channels[c]);
+    if (at == after.channels.end()) continue;
+    sum += n[c] * std::log((a[std::size_t(at - after.channels.begin())] + tiny) / (b[c] + tiny));
+    samples += n[c];
+  }
+  return sum + extra_parameters * std::log(std::max(1.0, samples));
+}
+
 double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters, bool moved_only) {
   if (moved_only) {
     const std::vector<std::string> moved = moved_channels(before, after);
-    if (!moved.empty() && moved.size() < before.channels.size())
-      return delta_bic(only_channels(before, moved), only_channels(after, moved), extra_parameters);
+    if (!moved.empty())
+      return delta_bic_by_channel(only_channels(before, moved), only_channels(after, moved), extra_parameters);
   }
   std::vector<double> n = effective_samples_by_channel(before);
   if (n.empty()) return 0.0;

@@ -32,7 +32,15 @@ Residuals only_channels(const Residuals& residuals, const std::vector<std::strin
 // otherwise count its every sample as evidence for or against an effect that barely touches it.
 // `moved_only` (a shaft as recorded, where the drive line's effects reach the torque and the
 // accelerometer alone and the pack's effects the pack's channels alone): over the channels the
-// effect moves, if any, so that channels it cannot change do not dilute its evidence.
+// effect moves, if any, channel by channel (delta_bic_by_channel), so that channels it cannot
+// change do not dilute its evidence, and an effect seen in four channels is not judged on a
+// weaker footing than one seen in one: pooled, the four slow pack channels' median set N for a
+// load, while a current sensor's offset had the current's own, ten times larger.
 double delta_bic(const Residuals& before, const Residuals& after, int extra_parameters, bool moved_only = false);
+
+// Sum over channels of n_c ln(RSS_after_c / RSS_before_c), n_c the channel's own effective samples
+// in `before`, plus extra_parameters ln(sum n_c): each channel's evidence on its own variance and
+// its own independent samples.
+double delta_bic_by_channel(const Residuals& before, const Residuals& after, int extra_parameters);
 
 }  // namespace lever::diagnose

@@ -120,6 +120,44 @@ TEST(Evidence, AtARecordedShaftTheEvidenceIsCountedOverTheChannelsTheEffectMoves
   EXPECT_GT(std::abs(pooled[0] - pooled[1]), 10.0);
 }
 
+TEST(Evidence, AnEffectSeenInSeveralChannelsIsJudgedOnEachChannelsOwnSamples) {
+  // A load moves the white current (its misfit gone) and the slow SOC (halved); a sensor offset
+  // the current alone, by as much. Each channel counts its own effective samples, so the load's
+  // evidence is the offset's plus the SOC's: never weaker for being seen in more channels.
+  std::mt19937 random(4);
+  std::normal_distribution<double> noise(0, 1);
+  const int n = 4000;
+  lever::diagnose::Residuals before, load, offset;
+  for (auto* r : {&before, &load, &offset}) r->channels = {"battery.i", "battery.SOC", "motor.tau"};
+  std::vector<std::vector<double>> channel_before(3), channel_load(3);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < n; ++k) {
+      const double white = noise(random), slow = 4.0 * std::sin(2 * M_PI * k / 2500.0) + 0.2 * white;
+      const double b = c == 0 ? white + 0.5 : c == 1 ? slow : white;
+      const double l = c == 0 ? white : c == 1 ? 0.5 * slow : b;
+      before.r.push_back(b), load.r.push_back(l), offset.r.push_back(c == 0 ? white : b);
+      channel_before[c].push_back(b), channel_load[c].push_back(l);
+      for (auto* r : {&before, &load, &offset}) r->channel.push_back(c), r->recording.push_back(0);
+    }
+  EXPECT_EQ(lever::diagnose::moved_channels(before, load), (std::vector<std::string>{"battery.i", "battery.SOC"}));
+  const auto rss = [](const std::vector<double>& x) {
+    double s = 0;
+    for (double v : x) s += v * v;
+    return s;
+  };
+  double expected = 0, samples = 0;
+  for (int c = 0; c < 2; ++c) {
+    const double n_c = lever::diagnose::effective_samples(channel_before[c]);
+    expected += n_c * std::log(rss(channel_load[c]) / rss(channel_before[c]));
+    samples += n_c;
+  }
+  expected += std::log(samples);
+  const double with_load = lever::diagnose::delta_bic(before, load, 1, true);
+  EXPECT_NEAR(with_load, expected, 1e-9 * std::abs(expected));
+  EXPECT_LT(lever::diagnose::effective_samples(channel_before[1]), 0.05 * n);  // the SOC is slow
+  EXPECT_LT(with_load, lever::diagnose::delta_bic(before, offset, 1, true));
+}
+
 TEST(SwitchingThresholds, HysteresisLoadIsReadOffTheResidualPower) {
   // the pack warms from 28 to 36 C and cools back; a 2 kW load is on above 33 C until below 31 C
   lever::diagnose::SimulatedRecording run;
