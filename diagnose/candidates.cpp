@@ -391,7 +391,11 @@ void add_ambient_load(const InstanceDecl& battery, std::vector<Candidate>& out) 
   c.effect = "ambient_load";
   c.component = b;
   c.where = "across " + b + "'s terminals, set by the recorded ambient temperature";
-  c.parameters = {{"G_heat", "W/K", 0.0, 0.0, 400.0, 20.0}, {"G_cool", "W/K", 0.0, 0.0, 400.0, 20.0}};
+  // Up to 1000 W/K: a cabin loses 100-200 W/K in steady state, but a short trip also warms (or
+  // cools) the cabin's own mass, about 100 kJ/K over its first minutes, and the sun's load on an
+  // air conditioning does not scale with the temperature difference at all: 3 kW of heating at
+  // 15 C, or 800 W of cooling at 23 C, is 500 W/K. Pinned at a bound the effect would fail.
+  c.parameters = {{"G_heat", "W/K", 0.0, 0.0, 1000.0, 20.0}, {"G_cool", "W/K", 0.0, 0.0, 1000.0, 20.0}};
   set_priors(c, {150.0, 150.0});
   c.conditional = true;
   c.edit = [b](const std::vector<double>& x) {
