@@ -64,18 +64,13 @@ def main():
     time_k = column(header, "Time")
     t = [float(r[time_k]) for r in rows]
     said = []
-    for spec in args.interpolate:
-        name, t0, t1 = spec.rsplit(":", 2)
-        a, b = span(t, float(t0), float(t1))
-        for k in columns(header, name):
-            interpolate(rows, k, a, b)
-        said.append(f"{name} interpolated {t[a]:g}-{t[b]:g} s")
-    for spec in args.stuck:
-        name, t0, t1 = spec.rsplit(":", 2)
-        a, b = span(t, float(t0), float(t1))
-        for k in columns(header, name):
-            stick(rows, k, a, b)
-        said.append(f"{name} stuck {t[a]:g}-{t[b]:g} s")
+    for specs, fill, word in ((args.interpolate, interpolate, "interpolated"), (args.stuck, stick, "stuck")):
+        for spec in specs:
+            name, t0, t1 = spec.rsplit(":", 2)
+            a, b = span(t, float(t0), float(t1))
+            for k in columns(header, name):
+                fill(rows, k, a, b)
+            said.append(f"{name} {word} {t[a]:g}-{t[b]:g} s")
     for spec in args.spike:
         name, at, delta = spec.rsplit(":", 2)
         j, _ = span(t, float(at), float(at))
