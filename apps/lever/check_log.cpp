@@ -26,10 +26,10 @@ void print_channels(const diagnose::Recording& rec, const std::vector<diagnose::
                     const std::string& heading) {
   for (const diagnose::RecordingColumn& c : columns) {
     const auto from = rec.mapped_from.find(c.name);
-    std::printf("  %-8s %-24s %s present  <- %s", heading.c_str(), c.name.c_str(), percent_present(c.values).c_str(),
-                from != rec.mapped_from.end() ? ("'" + from->second.log_column + "'").c_str()
-                                              : ("column " + std::to_string(c.header_column)).c_str());
-    std::printf(" in %s", c.unit_text.empty() ? "SI" : c.unit_text.c_str());
+    const std::string source = from != rec.mapped_from.end() ? "'" + from->second.log_column + "'"
+                                                             : "column " + std::to_string(c.header_column);
+    std::printf("  %-8s %-24s %s present  <- %s in %s", heading.c_str(), c.name.c_str(),
+                percent_present(c.values).c_str(), source.c_str(), c.unit_text.empty() ? "SI" : c.unit_text.c_str());
     if (c.lowpass_s > 0) std::printf(", compared low-passed at %g s", c.lowpass_s);
     std::printf("\n");
   }
