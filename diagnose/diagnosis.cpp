@@ -79,13 +79,7 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
 double held_out_gain_pct(const Residuals& fit_before, const Residuals& fit_after, const Residuals& hold_before,
                          const Residuals& hold_after, bool split) {
   const std::vector<std::string> moved = split ? moved_channels(fit_before, fit_after) : std::vector<std::string>{};
-  const auto sum = [&](const Residuals& r) {
-    const std::vector<double> by = r.rss_by_channel();
-    double s = 0.0;
-    for (std::size_t c = 0; c < r.channels.size(); ++c)
-      if (moved.empty() || std::find(moved.begin(), moved.end(), r.channels[c]) != moved.end()) s += by[c];
-    return s;
-  };
+  const auto sum = [&](const Residuals& r) { return moved.empty() ? r.rss() : only_channels(r, moved).rss(); };
   return 100.0 * (1.0 - sum(hold_after) / std::max(sum(hold_before), 1e-300));
 }
 
