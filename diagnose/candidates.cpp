@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/name_list.hpp"
 #include "core/parameter_scope.hpp"
 
 namespace lever::diagnose {
@@ -26,15 +27,25 @@ std::string percent_text(double fraction) {
   return text;
 }
 
-// Immaterial when every relative change value/none - 1 is within the tolerance.
-std::function<std::string(const std::vector<double>&, const EffectSize&)> relative_change(std::vector<double> none) {
-  return [none](const std::vector<double>& v, const EffectSize&) -> std::string {
+// Immaterial when every relative change value/none - 1 is within `tolerance`.
+std::function<std::string(const std::vector<double>&, const EffectSize&)> relative_change(std::vector<double> none,
+                                                                                         double tolerance = kParameterTolerance) {
+  return [none, tolerance](const std::vector<double>& v, const EffectSize&) -> std::string {
     double largest = 0.0;
     for (std::size_t k = 0; k < v.size(); ++k) largest = std::max(largest, std::abs(v[k] / none[k] - 1.0));
-    if (largest >= kParameterTolerance) return "";
-    return "a change of " + percent_text(largest) + ", within the model's " + percent_text(kParameterTolerance) +
+    if (largest >= tolerance) return "";
+    return "a change of " + percent_text(largest) + ", within the model's " + percent_text(tolerance) +
            " parameter tolerance";
   };
+}
+
+// The tolerance the netlist declares for `instance.parameter` (none: 0), as an absolute half-width
+// about `value`, with the fraction it stands for.
+double declared_width(const DeclaredTolerances& declared, const std::string& instance, const std::string& parameter,
+                      double value) {
+  return declared.parameter.count(instance + "." + parameter)
+             ? declared.fraction(instance, parameter, kParameterTolerance) * std::abs(value)
+             : 0.0;
 }
 
 std::string energy_share_check(const EffectSize& size) {
@@ -73,9 +84,9 @@ const InstanceDecl* driver_of(const Model& model, const std::string& input) {
 
 // An effect that is one parameter of an existing instance off from its value: the physical range,
 // the step and the prior's width as fractions of that value; material beyond the tolerance.
-Candidate scaled_parameter(const Model& model, const std::string& effect, const std::string& instance,
-                           const std::string& parameter, const std::string& unit, const std::string& where,
-                           double lower, double upper, double step, double prior) {
+Candidate scaled_parameter(const Model& model, const DeclaredTolerances& declared, const std::string& effect,
+                           const std::string& instance, const std::string& parameter, const std::string& unit,
+                           const std::string& where, double lower, double upper, double step, double prior) {
   Candidate c;
   c.effect = effect;
   c.component = instance;
@@ -88,7 +99,8 @@ Candidate scaled_parameter(const Model& model, const std::string& effect, const 
     e.changed.push_back({instance, parameter, v[0], "lever diagnose: " + effect});
     return e;
   };
-  c.immaterial = relative_change({value});
+  c.parameters[0].tolerance = declared_width(declared, instance, parameter, value);
+  c.immaterial = relative_change({value}, declared.fraction(instance, parameter, kParameterTolerance));
   return c;
 }
 
@@ -118,12 +130,14 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
 
 // The motor's loss map scaled (its level is modelled, not measured): a calibration parameter,
 // and an effect of its own when the losses are off by more than the tolerance.
-void add_motor_losses(const Model& model, const std::string& motor, std::vector<Candidate>& out) {
-  out.push_back(scaled_parameter(model, "loss_map_error", motor, "loss_scale", "", motor + "'s loss map", 0.3, 3.0, 0.1, 0.15));
+void add_motor_losses(const Model& model, const DeclaredTolerances& declared, const std::string& motor,
+                      std::vector<Candidate>& out) {
+  out.push_back(scaled_parameter(model, declared, "loss_map_error", motor, "loss_scale", "", motor + "'s loss map", 0.3,
+                                 3.0, 0.1, 0.15));
 }
 
-void add_battery_effects(const Model& model, const InstanceDecl& battery, const ComponentType& type,
-                         std::vector<Candidate>& out) {
+void add_battery_effects(const Model& model, const DeclaredTolerances& declared, const InstanceDecl& battery,
+                         const ComponentType& type, std::vector<Candidate>& out) {
   const std::string b = battery.name;
   {
     Candidate c;
@@ -177,30 +191,35 @@ void add_battery_effects(const Model& model, const InstanceDecl& battery, const 
     c.first_required = true;  // r_scale alone is no temperature effect
     set_priors(c, {30000.0, 0.2 * scale});
     c.parameters[1].calibrates = true;
+    c.parameters[1].tolerance = declared_width(declared, b, "r_scale", scale);
+    // a resistance level the netlist trusts less than kResistanceTolerance widens it
+    const double tolerance = declared.fraction(b, "r_scale", kResistanceTolerance);
     c.edit = [b](const std::vector<double>& v) {
       EffectEdit e;
       e.changed.push_back({b, "r_Ea_extra", v[0], "lever diagnose: resistance_temperature"});
       e.changed.push_back({b, "r_scale", v[1], ""});
       return e;
     };
-    c.immaterial = [ea, scale, t_ref](const std::vector<double>& v, const EffectSize& s) -> std::string {
+    c.immaterial = [ea, scale, t_ref, tolerance](const std::vector<double>& v, const EffectSize& s) -> std::string {
       auto factor = [&](double e, double k, double T) { return k * std::exp(e / kGasConstant * (1.0 / T - 1.0 / t_ref)); };
       double largest = 0.0;
       for (double T : {s.coldest_temperature, s.warmest_temperature})
         largest = std::max(largest, std::abs(factor(v[0], v[1], T) / factor(ea, scale, T) - 1.0));
-      if (largest >= kResistanceTolerance) return "";
+      if (largest >= tolerance) return "";
       return "changes the resistance by at most " + percent_text(largest) + " over the recorded temperatures, within " +
-             percent_text(kResistanceTolerance);
+             percent_text(tolerance);
     };
     out.push_back(std::move(c));
   }
   if (type.find_parameter("Q_cell"))
-    out.push_back(scaled_parameter(model, "capacity_error", b, "Q_cell", "A*s", b + "'s usable capacity", 0.5, 1.5, 0.1, 0.15));
+    out.push_back(scaled_parameter(model, declared, "capacity_error", b, "Q_cell", "A*s", b + "'s usable capacity", 0.5,
+                                   1.5, 0.1, 0.15));
 }
 
-void add_body_effects(const Model& model, const InstanceDecl& body, std::vector<Candidate>& out) {
+void add_body_effects(const Model& model, const DeclaredTolerances& declared, const InstanceDecl& body,
+                      std::vector<Candidate>& out) {
   const std::string v = body.name;
-  out.push_back(scaled_parameter(model, "mass_error", v, "m", "kg", v + "'s mass", 0.6, 1.6, 0.08, 0.15));
+  out.push_back(scaled_parameter(model, declared, "mass_error", v, "m", "kg", v + "'s mass", 0.6, 1.6, 0.08, 0.15));
   {
     Candidate c;
     c.effect = "road_load_error";
@@ -289,11 +308,20 @@ void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
   const double r = channel.range > 0 ? channel.range : 1.0;
   c.parameters = {{"offset", "", 0.0, -0.1 * r, 0.1 * r, 0.01 * r}};
   set_priors(c, {0.02 * r});
+  // A level the netlist does not trust (a proxy cell's open-circuit curve) is calibration:
+  // every other candidate is fitted with it free.
+  if (channel.level_tolerance > 0) c.parameters[0].calibrates = true, c.parameters[0].tolerance = channel.level_tolerance;
   // An offset smaller than the channel's own noise is a calibration of the sensor, not a fault.
   const double floor = std::max(kOffsetFloorOfRange * r, channel.noise);
-  c.immaterial = [r, floor](const std::vector<double>& x, const EffectSize&) -> std::string {
+  const double declared = channel.level_tolerance;
+  c.immaterial = [r, floor, declared](const std::vector<double>& x, const EffectSize&) -> std::string {
+    char text[200];
+    if (std::abs(x[0]) < declared) {
+      std::snprintf(text, sizeof text, "an offset of %.3g, within the level tolerance the netlist declares for the channel (%.3g)",
+                    std::abs(x[0]), declared);
+      return text;
+    }
     if (std::abs(x[0]) >= floor) return "";
-    char text[160];
     std::snprintf(text, sizeof text, "an offset of %.3g (%.2f %% of the channel's range), under the larger of its noise and %.1f %% of its range (%.3g)",
                   std::abs(x[0]), 100.0 * std::abs(x[0]) / r, 100.0 * kOffsetFloorOfRange, floor);
     return text;
@@ -432,19 +460,33 @@ double instance_parameter(const Model& model, const std::string& instance, const
 
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
                                          const std::vector<std::string>& context,
-                                         const std::vector<std::string>& recordings, bool held_out) {
+                                         const std::vector<std::string>& recordings, bool held_out,
+                                         const DeclaredTolerances& declared) {
   std::vector<Candidate> out;
   for (const InstanceDecl& i : model.netlist.components)
-    if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, i.name, out);
+    if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, declared, i.name, out);
   for (const InstanceDecl& i : model.netlist.components) {
     const ComponentType& type = type_of(model, i);
-    if (i.type == "BatteryPack") add_battery_effects(model, i, type, out);
-    if (i.type == "VehicleBody") add_body_effects(model, i, out), add_payload(model, i, recordings, held_out, out);
+    if (i.type == "BatteryPack") add_battery_effects(model, declared, i, type, out);
+    if (i.type == "VehicleBody") add_body_effects(model, declared, i, out), add_payload(model, i, recordings, held_out, out);
     if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, recordings, out);
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);
   }
   for (const ChannelRange& c : offset_channels) add_offset(c, out);
+  // a declared tolerance must name a parameter whose calibration and materiality take it: the
+  // scales (the road load's three coefficients and the regeneration caps are judged otherwise)
+  std::vector<std::string> scaled;
+  for (const Candidate& c : out)
+    for (const FreeParameter& p : c.parameters)
+      if (p.calibrates && (c.effect == "loss_map_error" || c.effect == "capacity_error" || c.effect == "mass_error" ||
+                           c.effect == "resistance_temperature"))
+        scaled.push_back(c.component + "." + p.name);
+  for (const auto& [key, fraction] : declared.parameter)
+    if (std::find(scaled.begin(), scaled.end(), key) == scaled.end())
+      throw InputError("[diagnose] parameter_tolerance: lever diagnose does not calibrate '" + key +
+                           "' by its scale (it does: " + name_list(scaled) + ")",
+                       declared.where.at(key), key.substr(0, key.find('.')));
   return out;
 }
 

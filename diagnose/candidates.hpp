@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "diagnose/declared_tolerance.hpp"
 #include "diagnose/effect_edit.hpp"
 
 namespace lever::diagnose {
@@ -20,7 +21,9 @@ struct FreeParameter {
   double step = 1.0;      // finite-difference step and the fit's scale: about the size of a typical
                           // effect, so the simulations' own scatter stays small beside what it moves
   bool calibrates = false;  // one of the model's own parameters: every candidate is judged against
-                            // the model with these moved within kParameterTolerance (Calibration)
+                            // the model with these moved within their tolerance (Calibration)
+  double tolerance = 0.0;   // a tolerance the netlist declares, SI about `none` (a level the model does
+                            // not know): free in every fit as well. 0: kParameterTolerance of |none|
   double prior = 0.0;       // width of the physical prior, a normal about `none` (0: flat); ranks
                             // effects the data cannot tell apart by how typical their values are
   bool cap = false;         // a limit that may bind nowhere as written: when none of the effect's
@@ -60,6 +63,7 @@ struct ChannelRange {
   std::string name;
   double range = 0.0;  // max - min of the measurement (SI)
   double noise = 0.0;  // its noise sigma (SI), the sensor's own scatter
+  double level_tolerance = 0.0;  // the netlist's [diagnose] level_tolerance (SI); 0: none declared
 };
 
 // The context channels (recorded signals no model variable names, log_map.hpp) the library reads.
@@ -75,9 +79,12 @@ inline const std::string kAmbientChannel = "T_ambient";    // [K]
 // the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
 // temperature (ambient_load). With two fitting `recordings` (files as given) or more, or one and
 // recordings `held_out`: a payload of the body fitted per recording.
+// `declared`: the netlist's [diagnose] parameter_tolerance, widening a calibration parameter's
+// tolerance (a declared parameter diagnose does not calibrate by scale: InputError at its line).
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
                                          const std::vector<std::string>& context = {},
-                                         const std::vector<std::string>& recordings = {}, bool held_out = false);
+                                         const std::vector<std::string>& recordings = {}, bool held_out = false,
+                                         const DeclaredTolerances& declared = {});
 
 // A top-level instance's parameter value in SI, as the netlist sets it.
 double instance_parameter(const Model& model, const std::string& instance, const std::string& parameter);

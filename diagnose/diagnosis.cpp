@@ -15,6 +15,7 @@
 #include "diagnose/evidence.hpp"
 #include "diagnose/gates.hpp"
 #include "diagnose/joint_candidate.hpp"
+#include "diagnose/declared_tolerance.hpp"
 #include "diagnose/mismatch_component.hpp"
 #include "diagnose/recording_set.hpp"
 #include "diagnose/signal_error.hpp"
@@ -146,9 +147,12 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       for (double x : T->second) size.coldest_temperature = std::min(size.coldest_temperature, x),
                                  size.warmest_temperature = std::max(size.warmest_temperature, x);
 
-  std::vector<Candidate> library =
-      candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting),
-                        recording_files(fitting), !holdout.empty());
+  std::vector<ChannelRange> offsets = offset_channels(base_runs, d.mismatches);
+  const DeclaredTolerances declared = declared_tolerances(fitting.model_path(), *base_runs.front().model);
+  for (ChannelRange& c : offsets)
+    if (auto t = declared.level.find(c.name); t != declared.level.end()) c.level_tolerance = t->second;
+  std::vector<Candidate> library = candidate_library(*base_runs.front().model, offsets, shared_context(fitting),
+                                                     recording_files(fitting), !holdout.empty(), declared);
   // an effect found before is in the model now; the others are fitted together with them
   library.erase(std::remove_if(library.begin(), library.end(),
                                [&](const Candidate& c) {
@@ -199,14 +203,52 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       for (std::size_t j = 0; j < p.candidate->parameters.size(); ++j) {
         const FreeParameter& f = p.candidate->parameters[j];
         if (!f.calibrates || p.candidate == own || p.columns[j].empty()) continue;
+        // a declared tolerance (a level the model does not know) is free in every fit as well
+        const double tolerance = f.tolerance > 0 ? f.tolerance : kParameterTolerance * std::abs(f.none);
         cal.columns.push_back(&p.columns[j]);
-        cal.lo.push_back(-kParameterTolerance * std::abs(f.none) / f.step);
-        cal.hi.push_back(kParameterTolerance * std::abs(f.none) / f.step);
+        cal.lo.push_back(-tolerance / f.step);
+        cal.hi.push_back(tolerance / f.step);
+        cal.fitted.push_back(f.tolerance > 0);
       }
     return cal;
   };
   Residuals calibrated_baseline = baseline;
   calibrated_baseline.r = calibration_without(nullptr).calibrated(baseline.r);
+  // What the model does not know (a declared tolerance) it knows no better on the held-out
+  // recordings: the same columns there, free before and after (analytic for an offset, one
+  // evaluation of the held-out set else).
+  struct HeldOutColumn {
+    const Candidate* candidate;
+    std::vector<double> column;
+    double lo, hi;
+  };
+  std::vector<HeldOutColumn> held_out_columns;
+  for (const Prepared& p : prepared)
+    for (std::size_t j = 0; j < p.candidate->parameters.size() && !holdout.empty(); ++j) {
+      const FreeParameter& f = p.candidate->parameters[j];
+      if (!f.calibrates || !(f.tolerance > 0) || p.columns[j].empty()) continue;
+      std::vector<double> values = p.start;
+      values[j] += f.step;
+      Residuals moved;
+      try {
+        moved = p.candidate->edit ? weighted_residuals(holdout.simulate(p.candidate->edit(values)), sigma)
+                                  : weighted_residuals(hold_runs, sigma, p.candidate->channel, values[0]);
+      } catch (const SolverError&) {
+        continue;  // no column: that calibration stays at the model as written there
+      }
+      if (moved.r.size() != hold_baseline.r.size()) continue;
+      std::vector<double> column(moved.r.size());
+      for (std::size_t k = 0; k < column.size(); ++k) column[k] = moved.r[k] - hold_baseline.r[k];
+      held_out_columns.push_back({p.candidate, std::move(column), -f.tolerance / f.step, f.tolerance / f.step});
+    }
+  auto held_out_calibrated = [&](const Residuals& r, const Candidate* own) {
+    Calibration cal;
+    for (const HeldOutColumn& h : held_out_columns)
+      if (h.candidate != own) cal.columns.push_back(&h.column), cal.lo.push_back(h.lo), cal.hi.push_back(h.hi);
+    Residuals out = r;
+    out.r = cal.calibrated(r.r);
+    return out;
+  };
 
   // What a fit earns: its figures and the in-sample gates.
   auto judge = [&](Scored& s) {
@@ -233,11 +275,12 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
         const double e = recording_energy[k];
         size.recording_share_pct.push_back(e != 0.0 ? 100.0 * (simulated_battery_energy(s.fit.runs[k]) - e) / std::abs(e) : 0.0);
       }
-    const InSampleVerdict in = judge_in_sample(c, s.fit, baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
+    const InSampleVerdict in = judge_in_sample(c, s.fit, calibrated_baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
     r.reason = in.reason;
     s.in_sample = in.passed;
   };
-  const auto score = [](const Scored& s) { return s.result.delta_bic + s.result.prior_penalty; };
+  // ranked as fitted: against the calibrated model
+  const auto score = [](const Scored& s) { return s.result.delta_bic_calibrated + s.result.prior_penalty; };
   std::vector<Scored> scored;
   for (const Prepared& p : prepared) {
     const Candidate& c = *p.candidate;
@@ -281,12 +324,18 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       s.hold_runs = hold_runs;
     }
     const Residuals after = weighted_residuals(s.hold_runs, sigma, c.channel, offset);
-    r.holdout_gain_pct = held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, split);
     const HoldoutFigures before_f = figures(hold_runs), after_f = figures(s.hold_runs, c.channel, offset);
     const double hold_energy = simulated_battery_energy(hold_runs);
     const double inactive_share = c.conditional && hold_energy != 0.0
                                       ? 100.0 * (simulated_battery_energy(s.hold_runs) - hold_energy) / std::abs(hold_energy)
                                       : NAN;
+    // An effect inactive there is checked for leaving them as they were, against their own
+    // residual: calibrated, a held-out log the model fits to its noise leaves the solver's scatter
+    // as a share of almost nothing (a generated summer log: +1.6 % for a heater that is off).
+    const bool inactive = std::abs(inactive_share) < kGateSettings.inactive_energy_pct;
+    r.holdout_gain_pct = inactive ? held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, split)
+                                  : held_out_gain_pct(baseline, s.fit.residuals, held_out_calibrated(hold_baseline, &c),
+                                                      held_out_calibrated(after, &c), split);
     r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, inactive_share, &r.passed);
   }
   std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) {

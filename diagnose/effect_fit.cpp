@@ -148,6 +148,19 @@ std::vector<double> Calibration::calibrated(const std::vector<double>& r) const 
   return apply_step(r, columns, box_least_squares(r, columns, lo, hi).x);
 }
 
+double Calibration::cost(const std::vector<double>& r) const {
+  double sum = 0.0;
+  for (double x : calibrated(r)) sum += x * x;
+  return sum;
+}
+
+Calibration Calibration::fitted_part() const {
+  Calibration part;
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (k < fitted.size() && fitted[k]) part.columns.push_back(columns[k]), part.lo.push_back(lo[k]), part.hi.push_back(hi[k]);
+  return part;
+}
+
 namespace {
 
 struct Subset {
@@ -189,10 +202,14 @@ struct Refinement {
 };
 
 // Gauss-Newton with step halving from `r.x` (already evaluated into `fit`), while the cost falls
-// and the linear model has not landed; `predicted` is what the last linear step promised.
-void refine(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& start, Refinement& r,
-            EffectFit& fit, double predicted, double drop, bool force_first, int max_iterations) {
-  double cost = fit.residuals.rss();
+// and the linear model has not landed; `predicted` is what the last linear step promised. The
+// cost is the residual after the best `free` calibration (Calibration::fitted_part): each step
+// moves the effect together with the levels the model does not know (linear columns at the
+// model as written), so that the effect is not bent to make up for where they sit.
+void refine(const FitSetup& setup, const Candidate& candidate, const std::vector<double>& start,
+            const Calibration& calibration, Refinement& r, EffectFit& fit, double predicted, double drop, bool force_first,
+            int max_iterations) {
+  double cost = calibration.cost(fit.residuals.r);
   for (int it = 0; it < max_iterations; ++it) {
     if (!(force_first && it == 0) && std::abs(cost - predicted) <= (it > 0 ? 0.02 : 0.005) * std::max(drop, 1e-300)) break;
     // sensitivities at the present point, by forward differences
@@ -207,6 +224,9 @@ void refine(const FitSetup& setup, const Candidate& candidate, const std::vector
     std::vector<double> lo, hi;
     for (std::size_t a = 0; a < r.subset.size(); ++a)
       pointers.push_back(&r.cols[a]), lo.push_back(r.lo[a] - r.x[a]), hi.push_back(r.hi[a] - r.x[a]);
+    pointers.insert(pointers.end(), calibration.columns.begin(), calibration.columns.end());
+    lo.insert(lo.end(), calibration.lo.begin(), calibration.lo.end());
+    hi.insert(hi.end(), calibration.hi.begin(), calibration.hi.end());
     const BoxSolution ls = box_least_squares(fit.residuals.r, pointers, lo, hi);
     bool improved = false;
     for (double damping : {1.0, 0.5, 0.25}) {
@@ -215,14 +235,15 @@ void refine(const FitSetup& setup, const Candidate& candidate, const std::vector
       std::vector<SimulatedRecording> runs;
       const std::vector<double> values = to_values(candidate, start, r.subset, trial);
       std::optional<Residuals> e = evaluate(setup, candidate, values, &runs);
-      if (e && e->rss() < cost) {
-        improved = cost - e->rss() > 1e-4 * e->rss();
+      const double trial_cost = e ? calibration.cost(e->r) : INFINITY;
+      if (trial_cost < cost) {
+        improved = cost - trial_cost > 1e-4 * trial_cost;
         predicted = ls.cost;
         r.x = trial;
         fit.values = values;
         fit.residuals = std::move(*e);
         fit.runs = std::move(runs);
-        cost = fit.residuals.rss();
+        cost = trial_cost;
         break;
       }
     }
@@ -352,7 +373,8 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
   }
   // a cap alone stays where the sections left it; with the earlier effects or a second cap,
   // all of them settle together
-  if (subset.size() > 1) refine(setup, candidate, start, r, best, -INFINITY, 1.0, true, max_iterations);
+  if (subset.size() > 1)
+    refine(setup, candidate, start, calibration.fitted_part(), r, best, -INFINITY, 1.0, true, max_iterations);
   finish(candidate, r, calibration, best);
   return best;
 }
@@ -374,14 +396,24 @@ EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const st
   fit.active.assign(candidate.parameters.size(), false);
   for (int j : chosen.parameters) fit.active[j] = true;
   fit.start = start;
-  // The effect alone from the model as written: what the revised netlist will hold.
+  // The effect from the model as written, with the levels it does not know free: what the revised
+  // netlist will hold (those levels stay what the model as written is trusted to).
+  const Calibration free = calibration.fitted_part();
   Refinement r;
   r.subset = chosen.parameters;
   for (int j : r.subset) r.cols.push_back(columns[j]), r.lo.push_back(box.lo[j]), r.hi.push_back(box.hi[j]);
   std::vector<const std::vector<double>*> pointers;
   for (const auto& c : r.cols) pointers.push_back(&c);
-  const BoxSolution step = r.subset.empty() ? BoxSolution{{}, setup.baseline.rss()}
-                                            : box_least_squares(setup.baseline.r, pointers, r.lo, r.hi);
+  BoxSolution step{{}, free.cost(setup.baseline.r)};
+  if (!r.subset.empty()) {
+    std::vector<const std::vector<double>*> joint = pointers;
+    std::vector<double> lo = r.lo, hi = r.hi;
+    joint.insert(joint.end(), free.columns.begin(), free.columns.end());
+    lo.insert(lo.end(), free.lo.begin(), free.lo.end());
+    hi.insert(hi.end(), free.hi.begin(), free.hi.end());
+    step = box_least_squares(setup.baseline.r, joint, lo, hi);
+    step.x.resize(r.subset.size());
+  }
   r.x = step.x;
   fit.values = to_values(candidate, start, r.subset, r.x);
   // Screened on the squared residual, not the BIC: the differenced columns carry the solver's
@@ -424,7 +456,8 @@ EffectFit fit_effect(const FitSetup& setup, const Candidate& candidate, const st
     return fit;
   }
   fit.residuals = std::move(*first);
-  refine(setup, candidate, start, r, fit, step.cost, setup.baseline.rss() - step.cost, thresholds, max_iterations);
+  refine(setup, candidate, start, free, r, fit, step.cost, free.cost(setup.baseline.r) - step.cost, thresholds,
+         max_iterations);
   finish(candidate, r, calibration, fit);
   return fit;
 }
@@ -453,8 +486,9 @@ EffectFit restart_fit(const FitSetup& setup, const Candidate& candidate, const E
   std::optional<Residuals> first = evaluate(setup, candidate, again.values, &again.runs);
   if (!first) return fit;
   again.residuals = std::move(*first);
-  refine(setup, candidate, fit.start, r, again, -INFINITY, 1.0, true, max_iterations);
-  if (!(again.residuals.rss() < fit.residuals.rss())) return fit;
+  const Calibration free = calibration.fitted_part();
+  refine(setup, candidate, fit.start, free, r, again, -INFINITY, 1.0, true, max_iterations);
+  if (!(free.cost(again.residuals.r) < free.cost(fit.residuals.r))) return fit;
   finish(candidate, r, calibration, again);
   return again;
 }

@@ -28,8 +28,14 @@ struct FitSetup {
 struct Calibration {
   std::vector<const std::vector<double>*> columns;
   std::vector<double> lo, hi;  // in steps
+  // Free in the fit as well (a level the netlist declares it does not know), not only in judging
+  // it. The 5 % parameter tolerance only judges: fitted together with a concealed 1.1 kW load on
+  // the Volt, mass, road load and losses within it took 17 % of the load.
+  std::vector<bool> fitted;
   // The residual after the best calibration of `r` (the weighted residual elements).
   std::vector<double> calibrated(const std::vector<double>& r) const;
+  double cost(const std::vector<double>& r) const;  // the squared norm of calibrated(r): what a fit minimises
+  Calibration fitted_part() const;                  // the columns free in the fit
 };
 
 struct EffectFit {

@@ -14,7 +14,7 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 
 }  // namespace
 
-InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
+InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& calibrated_baseline,
                                 const EffectSize& size, double delta_bic, int recordings) {
   if (fit.solver_failed) return {false, "the solver cannot run the model with it"};
   bool any = false;
@@ -23,7 +23,9 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
   if (delta_bic > kGateSettings.delta_bic)
     return {false, format("delta BIC %.1f against the calibrated model, above %.0f: not enough evidence", delta_bic,
                           kGateSettings.delta_bic)};
-  const std::vector<double> before = baseline.rss_by_recording(recordings), after = fit.residuals.rss_by_recording(recordings);
+  // as fitted: with the model's own parameters calibrated on both sides
+  const std::vector<double> before = calibrated_baseline.rss_by_recording(recordings),
+                            after = fit.calibrated.rss_by_recording(recordings);
   for (int r = 0; r < recordings; ++r) {
     if (after[r] < before[r]) continue;
     // A conditional effect inactive on a recording (a heater on a summer trip, a payload fitted

@@ -35,9 +35,9 @@ struct InSampleVerdict {
   std::string reason;
 };
 
-// BIC against the calibrated model (`delta_bic`), every fitting recording improved, parameters
-// inside their physical range, material.
-InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& baseline,
+// BIC against the calibrated model (`delta_bic`), every fitting recording improved (the fit's
+// calibrated residual against `calibrated_baseline`), parameters inside their physical range, material.
+InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit, const Residuals& calibrated_baseline,
                                 const EffectSize& size, double delta_bic, int recordings);
 
 // The held-out gate; sets *passed and returns the reason. `inactive_share_pct`: for a

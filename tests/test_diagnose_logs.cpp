@@ -45,6 +45,9 @@ struct Truth {
                                // seconds and linear in time between (it moves while the car stands)
   double wander_m = 0.0;       // > 0 on a flat road: the log's elevation wanders by so many metres
                                // either side over the distance driven, as a map's does on a flat trip
+  double ac_W = 0.0;           // an air conditioning's compressor: a constant load on the pack
+  double r_scale = 1.0;        // the real pack's resistance level against the model's tables
+  double level_V = 0.0;        // the real pack's voltage level above the model's (its own OCV curve)
 };
 
 // The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
@@ -68,13 +71,15 @@ std::string write_truth(const ScratchDirectory& dir, const Truth& truth, const S
       << "[components.ambient]\ntype = \"Constant\"\nk = " << ambient_c + 273.15 << "\n\n"
       << "[components.heater]\ntype = \"AmbientLoad\"\nG_heat = " << kGHeat << "\n\n"
       << "[components.battery]\nT_start = \"" << ambient_c << " C\"\nT_amb = \"" << ambient_c << " C\"\n"
-      << "SOC_start = 0.8\n\n"
+      << "SOC_start = 0.8\nr_scale = " << truth.r_scale << "\n\n"
+      << (truth.ac_W > 0 ? "[components.ac]\ntype = \"ConstantLoad\"\nP = " + std::to_string(truth.ac_W) + "\n\n" : "")
       << "[components.body]\nm = \"" << 1417.5 + truth.payload_kg << " kg\"\n\n"
       << (truth.regen_cap > 0 || truth.regen_power > 0 ? "[components.regen_limit]\n" : "")
       << (truth.regen_cap > 0 ? "tau_abs = \"" + std::to_string(truth.regen_cap) + " N*m\"\n" : "")
       << (truth.regen_power > 0 ? "P_max = \"" + std::to_string(truth.regen_power) + " W\"\n" : "") << "\n"
       << "[connections]\nheater_T = [\"ambient.y\", \"heater.T\"]\n"
       << "heater_p = [\"battery.p\", \"heater.p\"]\nheater_n = [\"battery.n\", \"heater.n\"]\n"
+      << (truth.ac_W > 0 ? "ac_p = [\"battery.p\", \"ac.p\"]\nac_n = [\"battery.n\", \"ac.n\"]\n" : "")
       << (hill ? "road_grade = [\"road.y\", \"body.grade\"]\nroad_v = [\"body.speed\", \"road.v\"]\n" : "");
   return path;
 }
@@ -137,7 +142,7 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     char row[400];
     std::snprintf(row, sizeof row, "%.1f;%.3f;%.2f;%.2f;%.3f;%.3f;%.2f;%.3f;%.3f;%.1f;%.2f\n", time, s.column("body.v")[k] * 3.6,
                   logged_elevation(k),
-                  s.column("motor.tau")[k], s.column("battery.v")[k], -s.column("battery.i")[k],
+                  s.column("motor.tau")[k], s.column("battery.v")[k] + truth.level_V, -s.column("battery.i")[k],
                   s.column("battery.T")[k] - 273.15, 100 * s.column("battery.SOC")[k], heater_W / 1e3, ambient_c, s.column("body.a_long")[k] + vibration(generator));
     log << row;
   }
@@ -221,6 +226,28 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
   const auto revised = run_lever({"simulate", dir.file("out/model_revised.toml"), "--cycle", "udds", "--stop-time", "60",
                                   "--signals", "body.v", "-o", dir.file("revised.csv")});
   EXPECT_EQ(revised.exit_code, 0) << revised.err;
+}
+
+// A summer trip with the air conditioning on (800 W), in a car whose pack is not the model's: its
+// resistance 30 % below the proxy cell's tables and its voltage 0.8 V above them, as the real
+// trips' are (models/bmw_i3/battery/README.md). The netlist trusts the pack's voltage level to
+// 1.5 V ([diagnose] level_tolerance): the load is fitted with that level free, so the voltage does
+// not size it by where the proxy's level sits, and it is not taken for an offset of the current
+// sensor, which would leave the SOC it took unexplained.
+TEST(DiagnoseLogs, AnAirConditioningIsSizedWithThePacksVoltageLevelFree) {
+  const ScratchDirectory dir;
+  constexpr double kAc = 800.0, kSeconds = 600.0;
+  const Truth summer{.ac_W = kAc, .r_scale = 0.7, .level_V = 0.8};
+  const TruthLog fitted = make_log(dir, "fitted", "udds", kSeconds, summer);
+  const TruthLog held = make_log(dir, "held", "hwfet", 300, summer);
+  const auto run = diagnose_i3(dir, {"--recording", fitted.log, "--holdout", held.log});
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const std::string json = read_file(dir.file("out/diagnosis.json"));
+  std::string load = found_effect(json, "constant_load");
+  if (load.empty()) load = found_effect(json, "ambient_load");  // at a constant ambient, the same load
+  ASSERT_FALSE(load.empty()) << run.out;
+  EXPECT_EQ(json.find("\"verdict\": {\"effect\": \"sensor_offset\""), std::string::npos) << run.out;
+  EXPECT_NEAR(json_number(load, {"energy_J", "fitted.csv"}), kAc * kSeconds, 0.15 * kAc * kSeconds) << run.out;
 }
 
 // Winter and summer fitted together, none held out: the heater is inactive on the summer log

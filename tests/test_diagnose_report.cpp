@@ -69,12 +69,12 @@ Diagnosis small_diagnosis() {
   d.mismatches.push_back(m);
   diagnose::CandidateResult drag;
   drag.effect = "drag_torque", drag.component = "mgb", drag.parameters = {{"c0", "N*m", 1.25, 0.05}};
-  drag.delta_bic = -42.0, drag.holdout_gain_pct = 37.5, drag.energy_share_pct = 4.2, drag.passed = true;
+  drag.delta_bic = -40.0, drag.delta_bic_calibrated = -42.0, drag.holdout_gain_pct = 37.5, drag.energy_share_pct = 4.2, drag.passed = true;
   drag.reason = "passed every gate";
   d.candidates.push_back(drag);
   diagnose::CandidateResult load;
   load.effect = "constant_load", load.component = "battery", load.parameters = {{"P", "W", 310, 40}};
-  load.delta_bic = -3.0, load.holdout_gain_pct = 1.5, load.energy_share_pct = 0.8, load.passed = false;
+  load.delta_bic = -3.5, load.delta_bic_calibrated = -3.0, load.holdout_gain_pct = 1.5, load.energy_share_pct = 0.8, load.passed = false;
   load.reason = "held-out gain below 5 %";
   d.candidates.push_back(load);
   d.verdict = {"drag_torque", "mgb", "", {{"c0", "N*m", 1.25, 0.05}}, {"constant_load@battery"},
@@ -110,7 +110,8 @@ TEST(DiagnoseReport, ShowsVerdictCandidatesAndHeldOutFigures) {
   const std::string load = row_of(html, "<tr class=\"candidate\" data-effect=\"constant_load\"");
   EXPECT_NE(drag.find(">drag_torque<"), std::string::npos);
   EXPECT_NE(drag.find(">passed<"), std::string::npos);
-  EXPECT_NE(drag.find("-42.0"), std::string::npos);
+  EXPECT_NE(drag.find("-42.0"), std::string::npos) << "the delta BIC that ranks: against the calibrated model";
+  EXPECT_EQ(drag.find("-40.0"), std::string::npos);
   EXPECT_NE(load.find(">constant_load<"), std::string::npos);
   EXPECT_NE(load.find(">failed<"), std::string::npos);
   EXPECT_NE(load.find("P = 310 \u00b1 40 W"), std::string::npos);
@@ -127,10 +128,10 @@ TEST(DiagnoseReport, ListsTheEffectsFoundAndTheRecordingDefects) {
   EXPECT_EQ(lever::cli::diagnosis_report_html(d, "m.toml").find("Effects found"), std::string::npos);
   diagnose::FoundEffect heater, hills;
   heater.verdict = {"ambient_load", "battery", "", {{"G_heat", "W/K", 150.5, 2.0}}, {}, ""};
-  heater.evidence.delta_bic = -120.0;
+  heater.evidence.delta_bic_calibrated = -120.0;
   heater.energy_J = {{"winter.csv", 1.5e6}, {"summer.csv", 0.0}};
   hills.verdict = {"grade_profile", "body", "", {{"scale", "", 0.96, 0.02}}, {}, ""};
-  hills.evidence.delta_bic = -35.0;
+  hills.evidence.delta_bic_calibrated = -35.0;
   hills.energy_J = {{"winter.csv", 0.25e6}};
   d.found = {heater, hills};
   d.defects = {{"winter.csv", {{"battery.v", "spike", 123.4, 123.4, 1, "one sample 15 V off"}}}, {"summer.csv", {}}};

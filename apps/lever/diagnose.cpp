@@ -72,7 +72,7 @@ void print_candidates(const std::vector<diagnose::CandidateResult>& candidates) 
   for (const diagnose::CandidateResult& c : candidates) {
     const std::string where = c.channel.empty() ? c.component : c.channel;
     std::snprintf(line, sizeof line, "  %-6s %-22s %-12s dBIC %9s  held-out %7s %%  %s\n", c.passed ? "PASS" : "fail",
-                  c.effect.c_str(), where.c_str(), figure(c.delta_bic).c_str(), figure(c.holdout_gain_pct).c_str(),
+                  c.effect.c_str(), where.c_str(), figure(c.delta_bic_calibrated).c_str(), figure(c.holdout_gain_pct).c_str(),
                   c.reason.c_str());
     std::cout << line;
   }

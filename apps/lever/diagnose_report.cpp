@@ -82,7 +82,7 @@ void found_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   if (d.found.empty()) return;
   html.text("h3", {}, "Effects found, in the order found");
   html.open("table", {{"class", "found"}});
-  header(html, {"round", "effect", "component", "parameters (as last refitted)", "delta BIC", "energy [MJ] per recording"});
+  header(html, {"round", "effect", "component", "parameters (as last refitted)", "delta BIC (calibrated)", "energy [MJ] per recording"});
   for (std::size_t k = 0; k < d.found.size(); ++k) {
     const diagnose::FoundEffect& f = d.found[k];
     std::string energy;
@@ -90,7 +90,7 @@ void found_section(SvgWriter& html, const diagnose::Diagnosis& d) {
       energy += (energy.empty() ? "" : ", ") + file + " " + number(joules / 1e6, "%.3g");
     html.open("tr", {{"class", "found"}, {"data-effect", f.verdict.effect}});
     for (const std::string& cell : {std::to_string(k + 1), f.verdict.effect, f.verdict.component,
-                                    parameters_text(f.verdict.parameters), number(f.evidence.delta_bic, "%.1f"), energy})
+                                    parameters_text(f.verdict.parameters), number(f.evidence.delta_bic_calibrated, "%.1f"), energy})
       html.text("td", {}, cell);
     html.close();
   }
@@ -196,7 +196,7 @@ void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     return;
   }
   html.open("table", {{"class", "candidates"}});
-  header(html, {"effect", "component", "channel", "parameters", "delta BIC", "held-out gain [%]",
+  header(html, {"effect", "component", "channel", "parameters", "delta BIC (calibrated)", "held-out gain [%]",
                 "energy share [%]", "gates", "reason"});
   for (const diagnose::CandidateResult& c : d.candidates) {
     html.open("tr", {{"class", "candidate"}, {"data-effect", c.effect}});
@@ -204,7 +204,7 @@ void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     html.text("td", {}, c.component);
     html.text("td", {}, c.channel);
     html.text("td", {}, parameters_text(c.parameters));
-    html.text("td", {{"class", "num"}}, number(c.delta_bic, "%.1f"));
+    html.text("td", {{"class", "num"}}, number(c.delta_bic_calibrated, "%.1f"));
     html.text("td", {{"class", "num"}}, number(c.holdout_gain_pct, "%.3g"));
     html.text("td", {{"class", "num"}}, number(c.energy_share_pct, "%.3g"));
     html.text("td", {{"class", c.passed ? "passed" : "failed"}}, c.passed ? "passed" : "failed");
