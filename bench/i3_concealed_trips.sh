@@ -5,7 +5,7 @@
 # trip is fitted with the other trip, as recorded, held out. Needs ../shared/data/bmw_i3 (or
 # DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 45 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 31 min CPU
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
