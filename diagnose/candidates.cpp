@@ -39,14 +39,24 @@ std::function<std::string(const std::vector<double>&, const EffectSize&)> relati
   };
 }
 
-// The tolerance the netlist declares for `instance.parameter` (none: 0), as an absolute half-width
-// about `value`, with the fraction it stands for.
-double declared_width(const DeclaredTolerances& declared, const std::string& instance, const std::string& parameter,
-                      double value) {
-  return declared.parameter.count(instance + "." + parameter)
-             ? declared.fraction(instance, parameter, kParameterTolerance) * std::abs(value)
-             : 0.0;
-}
+// The netlist's parameter_tolerance as the library's scaled parameters take it; `taken` lists
+// every parameter that takes one, so that a declaration naming another can say which do.
+struct ScaleTolerances {
+  const DeclaredTolerances& declared;
+  std::vector<std::string> taken;
+
+  // The declared fraction for `instance.parameter` if larger than `otherwise`, else `otherwise`.
+  double fraction(const std::string& instance, const std::string& parameter, double otherwise) {
+    taken.push_back(instance + "." + parameter);
+    return declared.fraction(instance, parameter, otherwise);
+  }
+  // The declared tolerance as a half-width about `value`; 0 when none is declared.
+  double width(const std::string& instance, const std::string& parameter, double value) const {
+    return declared.parameter.count(instance + "." + parameter)
+               ? declared.fraction(instance, parameter, kParameterTolerance) * std::abs(value)
+               : 0.0;
+  }
+};
 
 std::string energy_share_check(const EffectSize& size) {
   if (std::abs(size.energy_share_pct) >= kEnergyShareFloor) return "";
@@ -84,7 +94,7 @@ const InstanceDecl* driver_of(const Model& model, const std::string& input) {
 
 // An effect that is one parameter of an existing instance off from its value: the physical range,
 // the step and the prior's width as fractions of that value; material beyond the tolerance.
-Candidate scaled_parameter(const Model& model, const DeclaredTolerances& declared, const std::string& effect,
+Candidate scaled_parameter(const Model& model, ScaleTolerances& declared, const std::string& effect,
                            const std::string& instance, const std::string& parameter, const std::string& unit,
                            const std::string& where, double lower, double upper, double step, double prior) {
   Candidate c;
@@ -99,7 +109,7 @@ Candidate scaled_parameter(const Model& model, const DeclaredTolerances& declare
     e.changed.push_back({instance, parameter, v[0], "lever diagnose: " + effect});
     return e;
   };
-  c.parameters[0].tolerance = declared_width(declared, instance, parameter, value);
+  c.parameters[0].tolerance = declared.width(instance, parameter, value);
   c.immaterial = relative_change({value}, declared.fraction(instance, parameter, kParameterTolerance));
   return c;
 }
@@ -130,13 +140,13 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
 
 // The motor's loss map scaled (its level is modelled, not measured): a calibration parameter,
 // and an effect of its own when the losses are off by more than the tolerance.
-void add_motor_losses(const Model& model, const DeclaredTolerances& declared, const std::string& motor,
+void add_motor_losses(const Model& model, ScaleTolerances& declared, const std::string& motor,
                       std::vector<Candidate>& out) {
   out.push_back(scaled_parameter(model, declared, "loss_map_error", motor, "loss_scale", "", motor + "'s loss map", 0.3,
                                  3.0, 0.1, 0.15));
 }
 
-void add_battery_effects(const Model& model, const DeclaredTolerances& declared, const InstanceDecl& battery,
+void add_battery_effects(const Model& model, ScaleTolerances& declared, const InstanceDecl& battery,
                          const ComponentType& type, std::vector<Candidate>& out) {
   const std::string b = battery.name;
   {
@@ -191,7 +201,7 @@ void add_battery_effects(const Model& model, const DeclaredTolerances& declared,
     c.first_required = true;  // r_scale alone is no temperature effect
     set_priors(c, {30000.0, 0.2 * scale});
     c.parameters[1].calibrates = true;
-    c.parameters[1].tolerance = declared_width(declared, b, "r_scale", scale);
+    c.parameters[1].tolerance = declared.width(b, "r_scale", scale);
     // a resistance level the netlist trusts less than kResistanceTolerance widens it
     const double tolerance = declared.fraction(b, "r_scale", kResistanceTolerance);
     c.edit = [b](const std::vector<double>& v) {
@@ -216,7 +226,7 @@ void add_battery_effects(const Model& model, const DeclaredTolerances& declared,
                                    1.5, 0.1, 0.15));
 }
 
-void add_body_effects(const Model& model, const DeclaredTolerances& declared, const InstanceDecl& body,
+void add_body_effects(const Model& model, ScaleTolerances& declared, const InstanceDecl& body,
                       std::vector<Candidate>& out) {
   const std::string v = body.name;
   out.push_back(scaled_parameter(model, declared, "mass_error", v, "m", "kg", v + "'s mass", 0.6, 1.6, 0.08, 0.15));
@@ -463,12 +473,13 @@ std::vector<Candidate> candidate_library(const Model& model, const std::vector<C
                                          const std::vector<std::string>& recordings, bool held_out,
                                          const DeclaredTolerances& declared) {
   std::vector<Candidate> out;
+  ScaleTolerances scales{declared, {}};
   for (const InstanceDecl& i : model.netlist.components)
-    if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, declared, i.name, out);
+    if (i.type == "MotorGenerator") add_motor_drag(model, i.name, out), add_motor_losses(model, scales, i.name, out);
   for (const InstanceDecl& i : model.netlist.components) {
     const ComponentType& type = type_of(model, i);
-    if (i.type == "BatteryPack") add_battery_effects(model, declared, i, type, out);
-    if (i.type == "VehicleBody") add_body_effects(model, declared, i, out), add_payload(model, i, recordings, held_out, out);
+    if (i.type == "BatteryPack") add_battery_effects(model, scales, i, type, out);
+    if (i.type == "VehicleBody") add_body_effects(model, scales, i, out), add_payload(model, i, recordings, held_out, out);
     if (i.type == "VehicleBody" && has_context(context, kElevationChannel)) add_grade_profile(model, i, recordings, out);
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);
@@ -476,16 +487,10 @@ std::vector<Candidate> candidate_library(const Model& model, const std::vector<C
   for (const ChannelRange& c : offset_channels) add_offset(c, out);
   // a declared tolerance must name a parameter whose calibration and materiality take it: the
   // scales (the road load's three coefficients and the regeneration caps are judged otherwise)
-  std::vector<std::string> scaled;
-  for (const Candidate& c : out)
-    for (const FreeParameter& p : c.parameters)
-      if (p.calibrates && (c.effect == "loss_map_error" || c.effect == "capacity_error" || c.effect == "mass_error" ||
-                           c.effect == "resistance_temperature"))
-        scaled.push_back(c.component + "." + p.name);
   for (const auto& [key, fraction] : declared.parameter)
-    if (std::find(scaled.begin(), scaled.end(), key) == scaled.end())
+    if (std::find(scales.taken.begin(), scales.taken.end(), key) == scales.taken.end())
       throw InputError("[diagnose] parameter_tolerance: lever diagnose does not calibrate '" + key +
-                           "' by its scale (it does: " + name_list(scaled) + ")",
+                           "' by its scale (it does: " + name_list(scales.taken) + ")",
                        declared.where.at(key), key.substr(0, key.find('.')));
   return out;
 }
