@@ -117,5 +117,20 @@ TEST(DeclaredTolerance, AnUnknownSettingIsNamed) {
   EXPECT_NE(std::string(e.what()).find("known: level_tolerance, parameter_tolerance"), std::string::npos) << e.what();
 }
 
+// `lever check` reads [diagnose] as diagnose does: what it declares is listed, a bad key is exit 2
+// at its line before any diagnosis.
+TEST(DeclaredTolerance, CheckListsItAndStopsAtABadKey) {
+  const ScratchDirectory dir;
+  const auto good = test::run_lever({"check", source_path("models/bmw_i3.toml")});
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_NE(good.out.find("diagnose tolerances      battery.v level 1.5 V, battery.r_scale 40 %"), std::string::npos)
+      << good.out;
+  const std::string bad = i3_variant(dir, "[diagnose.parameter_tolerance]\n\"body.F0\" = 0.3\n");
+  const auto run = test::run_lever({"check", bad});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("variant.toml:5"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("body.F0"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace lever

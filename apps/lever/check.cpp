@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <iostream>
 
 #include "apps/lever/commands.hpp"
@@ -5,6 +6,8 @@
 #include "core/name_list.hpp"
 #include "core/netlist.hpp"
 #include "core/netlist_variant.hpp"
+#include "diagnose/candidates.hpp"
+#include "diagnose/declared_tolerance.hpp"
 #include "solvers/initializer.hpp"
 
 namespace lever::cli {
@@ -54,6 +57,21 @@ std::function<int()> add_check(CLI::App& app) {
     inherited_section(*model_path, "plots", &dropped_plots);
     if (!dropped_plots.empty())
       std::cout << "    plots dropped (they name a removed instance): " << name_list(dropped_plots, 20) << "\n";
+    // [diagnose], checked as diagnose reads it (a bad key is exit 2 here, not after a baseline)
+    const diagnose::DeclaredTolerances declared = diagnose::declared_tolerances(*model_path, *model);
+    diagnose::candidate_library(*model, {}, {}, {}, false, declared);
+    std::vector<std::string> trusted;
+    char text[160];
+    for (const auto& [channel, tolerance] : declared.level) {
+      std::snprintf(text, sizeof text, "%s level %.4g %s", channel.c_str(), tolerance,
+                    model->system.variables[model->system.find(channel)].unit.c_str());
+      trusted.push_back(text);
+    }
+    for (const auto& [parameter, fraction] : declared.parameter) {
+      std::snprintf(text, sizeof text, "%s %.4g %%", parameter.c_str(), 100.0 * fraction);
+      trusted.push_back(text);
+    }
+    if (!trusted.empty()) std::cout << "  diagnose tolerances      " << name_list(trusted, 20) << "\n";
     return 0;
   };
 }
