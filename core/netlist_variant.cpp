@@ -194,12 +194,13 @@ bool value_names(const toml::node& node, const std::string& instance) {
 }
 
 std::vector<SectionEntry> inherited_entries(const std::string& path, const std::string& section,
-                                            std::vector<std::string>& open_files, std::vector<std::string>* dropped) {
+                                            std::vector<std::string>& open_files, std::vector<std::string>* dropped,
+                                            SameKey same_key) {
   auto document = std::make_shared<const toml::table>(parse_toml_file(path));
   std::vector<SectionEntry> out;
   if (auto base = variant_base(*document, path, open_files)) {
     open_files.push_back(canonical(path));
-    out = inherited_entries(base->path, section, open_files, dropped);
+    out = inherited_entries(base->path, section, open_files, dropped, same_key);
     open_files.pop_back();
     for (const auto& [name, where] : read_name_list(*model_table(*document), "remove", path))
       std::erase_if(out, [&, &name = name](const SectionEntry& e) {
@@ -220,7 +221,7 @@ std::vector<SectionEntry> inherited_entries(const std::string& path, const std::
   });
   for (SectionEntry& e : own) {
     auto same = std::find_if(out.begin(), out.end(), [&](const SectionEntry& b) { return b.key == e.key; });
-    if (same != out.end()) *same = std::move(e);
+    if (same != out.end() && same_key == SameKey::replaces) *same = std::move(e);
     else out.push_back(std::move(e));
   }
   return out;
@@ -229,9 +230,9 @@ std::vector<SectionEntry> inherited_entries(const std::string& path, const std::
 }  // namespace
 
 std::vector<SectionEntry> inherited_section(const std::string& netlist_path, const std::string& section,
-                                            std::vector<std::string>* dropped) {
+                                            std::vector<std::string>* dropped, SameKey same_key) {
   std::vector<std::string> open_files;
-  return inherited_entries(netlist_path, section, open_files, dropped);
+  return inherited_entries(netlist_path, section, open_files, dropped, same_key);
 }
 
 std::optional<BaseRef> variant_base(const toml::table& root, const std::string& file,

@@ -43,11 +43,17 @@ struct SectionEntry {
   std::shared_ptr<const toml::table> document;  // that netlist as parsed, kept alive for `value`
 };
 
+// What a variant's entry does to its base's of the same key: replace it ([plots]: a plot is
+// written whole), or come after it, so that a reader can merge them name by name ([diagnose]:
+// a variant declaring one more tolerance keeps its base's).
+enum class SameKey { replaces, follows };
+
 // The entries of [SECTION] of a netlist, through its bases when it is a variant: the base's
-// first, each file's in the order written; a variant's entry replaces its base's of the same key;
-// a base's entry with a text naming an instance the variant removed is dropped (its key added to
-// `dropped`). [SECTION] that is not a table is an InputError.
+// first, each file's in the order written; a variant's entry replaces its base's of the same key
+// (or follows it); a base's entry with a text naming an instance the variant removed is dropped
+// (its key added to `dropped`). [SECTION] that is not a table is an InputError.
 std::vector<SectionEntry> inherited_section(const std::string& netlist_path, const std::string& section,
-                                            std::vector<std::string>* dropped = nullptr);
+                                            std::vector<std::string>* dropped = nullptr,
+                                            SameKey same_key = SameKey::replaces);
 
 }  // namespace lever

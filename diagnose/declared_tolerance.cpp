@@ -71,7 +71,8 @@ double DeclaredTolerances::fraction(const std::string& instance, const std::stri
 
 DeclaredTolerances declared_tolerances(const std::string& netlist_path, const Model& model) {
   DeclaredTolerances out;
-  for (const SectionEntry& entry : inherited_section(netlist_path, "diagnose")) {
+  // A variant's table follows its base's: each name it declares adds to or replaces the base's.
+  for (const SectionEntry& entry : inherited_section(netlist_path, "diagnose", nullptr, SameKey::follows)) {
     const bool level = entry.key == "level_tolerance";
     if (!level && entry.key != "parameter_tolerance")
       throw InputError("[diagnose] has no setting '" + entry.key + "' (known: level_tolerance, parameter_tolerance)",

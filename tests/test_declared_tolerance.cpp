@@ -46,7 +46,7 @@ TEST(DeclaredTolerance, IsReadInTheChannelsUnitOrAsAFractionAndThroughAVariantsB
   ASSERT_EQ(own.level.size(), 2u);
   EXPECT_DOUBLE_EQ(own.level.at("battery.v"), 0.8);
   EXPECT_DOUBLE_EQ(own.level.at("battery.T"), 2.0);
-  ASSERT_EQ(own.parameter.size(), 2u);
+  ASSERT_EQ(own.parameter.size(), 3u) << "its two and the base's resistance level";
   EXPECT_DOUBLE_EQ(own.parameter.at("battery.Q_cell"), 0.2);
   EXPECT_DOUBLE_EQ(own.fraction("motor", "loss_scale", 0.05), 0.3);
   EXPECT_DOUBLE_EQ(own.fraction("motor", "loss_scale", 0.5), 0.5) << "never below the tolerance it widens";
@@ -55,6 +55,18 @@ TEST(DeclaredTolerance, IsReadInTheChannelsUnitOrAsAFractionAndThroughAVariantsB
   const auto inherited = read(base_only);
   EXPECT_EQ(inherited.level.count("battery.v"), 1u) << "the i3 declares its pack's voltage level";
   EXPECT_EQ(inherited.parameter.count("battery.r_scale"), 1u) << "and its resistance level";
+}
+
+// A variant's [diagnose] tables merge with its base's name by name: one more declaration keeps the
+// base's others, and a name it declares again takes the variant's value.
+TEST(DeclaredTolerance, AVariantAddsToItsBasesDeclarationsNameByName) {
+  const ScratchDirectory dir;
+  const auto merged = read(i3_variant(dir, "[diagnose.parameter_tolerance]\n\"motor.loss_scale\" = 0.3\n"
+                                           "\"battery.r_scale\" = \"10 %\"\n"));
+  EXPECT_EQ(merged.level.count("battery.v"), 1u) << "the base's level, in a table the variant does not write";
+  ASSERT_EQ(merged.parameter.size(), 2u);
+  EXPECT_DOUBLE_EQ(merged.parameter.at("motor.loss_scale"), 0.3);
+  EXPECT_DOUBLE_EQ(merged.parameter.at("battery.r_scale"), 0.1) << "the variant's value replaces the base's 40 %";
 }
 
 // The capacity declared 20 %: its calibration spans 20 % of Q_cell, and a change within it is
