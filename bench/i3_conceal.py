@@ -2,6 +2,7 @@
 """Conceal a known effect in a real BMW i3 trip: the log the car would have written with it.
 
     bench/i3_conceal.py TRIP.csv OUT.csv [--payload KG] [--hills METRES [--wavelength METRES]] [--load WATTS]
+                        [--heater-scale K] [--until SECONDS]
 
 --payload KG: the car carries KG more. The extra mass needs the extra force KG*(f + g*Crr) while
   the car moves, f being what the car's own accelerometer reads (the specific force
@@ -14,6 +15,9 @@
 
 --load WATTS: an electrical load of WATTS drawn from the pack all along, moving or not (an air
   conditioning the log's own climate columns do not show).
+--heater-scale K: the heater draws K times what it recorded (Heater Voltage x Heater Current), and
+  its columns say so: 0.5 is a milder winter day, whose heating the model must still find.
+--until SECONDS: the trip ends there (a shorter trip, with less evidence).
 
 Either force reaches the logged motor torque through the wheel radius and the reduction; the
 motor's electrical power grows by the extra shaft power over an efficiency (divided by it in
@@ -63,6 +67,11 @@ def shifted(text, delta, at_least=0):
     if not text:
         return text
     return f"{float(text) + delta:.{max(at_least, decimals(text))}f}"
+
+
+def scaled(text, factor):
+    """The number in `text` times factor, with two more decimals than it had; empty stays empty."""
+    return f"{float(text) * factor:.{decimals(text) + 2}f}" if text else text
 
 
 def centred_mean(values, half):
@@ -117,12 +126,17 @@ def main():
     parser.add_argument("--hills", type=float, default=0.0, help="amplitude of the added hills, m")
     parser.add_argument("--wavelength", type=float, default=2000.0, help="distance from one crest to the next, m")
     parser.add_argument("--load", type=float, default=0.0, help="electrical load drawn from the pack all along, W")
+    parser.add_argument("--heater-scale", type=float, default=1.0, help="the recorded heater's draw times this")
+    parser.add_argument("--until", type=float, default=math.inf, help="end the trip at this time, s")
     args = parser.parse_args()
 
     header, rows = read_log(args.trip)
+    rows = [r for r in rows if float(r[column(header, "Time")]) <= args.until]
     t_k, v_k, z_k = column(header, "Time"), column(header, "Velocity"), column(header, "Elevation")
     a_k, tau_k = column(header, "Longitudinal Acceleration"), column(header, "Motor Torque")
     u_k, i_k, soc_k = column(header, "Battery Voltage"), column(header, "Battery Current"), column(header, "SoC")
+    heater_u_k, heater_i_k = column(header, "Heater Voltage"), column(header, "Heater Current")
+    heater_power_ks = [column(header, "Heating Power CAN"), column(header, "Heating Power LIN")]
 
     t = [float(r[t_k]) for r in rows]
     v = [float(r[v_k]) / 3.6 for r in rows]
@@ -150,7 +164,8 @@ def main():
         d_tau = force * R_WHEEL / RATIO
         tau = float(r[tau_k]) + d_tau
         d_shaft = d_tau * v[k] / R_WHEEL * RATIO
-        d_elec = (d_shaft / ETA_MOTOR if tau > 0 else d_shaft * ETA_MOTOR) + args.load
+        heater = float(r[heater_u_k] or 0.0) * float(r[heater_i_k] or 0.0)
+        d_elec = (d_shaft / ETA_MOTOR if tau > 0 else d_shaft * ETA_MOTOR) + args.load + (args.heater_scale - 1.0) * heater
         d_amps = d_elec / float(r[u_k])  # more discharge; the log's current is negative when discharging
         if k:
             charge += d_amps * dt
@@ -158,6 +173,9 @@ def main():
         r[z_k] = shifted(r[z_k], args.hills * math.sin(k_wave * distance), 2)
         r[a_k] = shifted(r[a_k], g_along)
         r[tau_k] = shifted(r[tau_k], d_tau, 1)
+        if args.heater_scale != 1.0:
+            for h_k in [heater_i_k] + heater_power_ks:
+                r[h_k] = scaled(r[h_k], args.heater_scale)
         r[i_k] = shifted(r[i_k], -d_amps, 2)
         if k:
             slow_amps += (1.0 - math.exp(-(t[k] - t[k - 1]) / SLOW_S)) * (d_amps - slow_amps)
@@ -165,7 +183,8 @@ def main():
         r[u_k] = shifted(r[u_k], -r_fast * d_amps - r_slow * slow_amps - d_ocv, 2)
         r[soc_k] = shifted(r[soc_k], -100.0 * charge / Q_PACK_AS)  # TripB30 lacks two SoC samples: they stay missing
     write_log(args.out, header, rows)
-    print(f"{args.trip}: {args.payload:g} kg, hills of {args.hills:g} m and a load of {args.load:g} W concealed, "
+    print(f"{args.trip}: {args.payload:g} kg, hills of {args.hills:g} m, a load of {args.load:g} W and the heater "
+          f"x{args.heater_scale:g} concealed, until {min(args.until, t[-1]):g} s, "
           f"{energy / 1e6:.3f} MJ more out of the pack, {charge / 3600:.2f} Ah; the pack's own response "
           f"{r_fast:.3f} + {r_slow:.3f} ohm -> {args.out}")
 

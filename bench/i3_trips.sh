@@ -10,31 +10,23 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
+lever=${LEVER:-build/lever}  # a copy of the binary lets a rebuild go on meanwhile
 out=${1:-/tmp/i3_trips}
 mkdir -p "$out"
 
-# Heating + A/C energy a trip recorded [MJ]: the heater's voltage x current where the log has
-# them (the dataset's README: in some summer files "Heating Power CAN" is stuck at a constant;
-# TripA26's reads 118 W throughout while its heater draws 0 A), else that column, plus the A/C.
-recorded_climate_MJ() {
-  awk -F';' 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i ~ /^Heating Power CAN/) h = i; if ($i ~ /^AirCon Power/) a = i; if ($i ~ /^Time/) t = i;
-                                                  if ($i ~ /^Heater Voltage/) hv = i; if ($i ~ /^Heater Current/) hi = i }; next }
-             { p = (hv && hi ? $hv * $hi / 1000 : $h) + $a
-               if (NR > 2) e += 0.5 * (prev + p) * ($t - prev_t); prev = p; prev_t = $t }
-             END { printf "%.3f", e / 1000 }' "$1"
-}
+source bench/i3_recorded_climate.sh
 
 for fit in TripB30 TripA26; do
   held=$([ "$fit" = TripB30 ] && echo TripA26 || echo TripB30)
   echo "== fitted on $fit, held out $held"
   echo "recorded heating + A/C: $fit $(recorded_climate_MJ "$data/$fit.csv") MJ, $held $(recorded_climate_MJ "$data/$held.csv") MJ"
-  /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" build/lever diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
+  /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" "$lever" diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
     --recording "$data/$fit.csv" --holdout "$data/$held.csv" --report "$out/$fit" 2>&1 |
     grep -E "^verdict|^  The model|^then|as refitted|^after|held out|^  battery energy error|diagnose:|^  fail|^  PASS" | head -40
 done
 
 echo "== fitted on both, none held out"
 echo "recorded heating + A/C: TripB30 $(recorded_climate_MJ "$data/TripB30.csv") MJ, TripA26 $(recorded_climate_MJ "$data/TripA26.csv") MJ"
-/usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" build/lever diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
+/usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" "$lever" diagnose models/bmw_i3.toml --map models/maps/bmw_i3_log.toml \
   --recording "$data/TripB30.csv" --recording "$data/TripA26.csv" --report "$out/both" 2>&1 |
   grep -E "^verdict|^  The model|^then|as refitted|^after|diagnose:|^  fail|^  PASS" | head -40
