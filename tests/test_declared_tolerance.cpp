@@ -55,6 +55,7 @@ TEST(DeclaredTolerance, IsReadInTheChannelsUnitOrAsAFractionAndThroughAVariantsB
   const auto inherited = read(base_only);
   EXPECT_EQ(inherited.level.count("battery.v"), 1u) << "the i3 declares its pack's voltage level";
   EXPECT_EQ(inherited.parameter.count("battery.r_scale"), 1u) << "and its resistance level";
+  EXPECT_EQ(inherited.parameter.count("battery.Q_cell"), 1u) << "and the capacity its SoC counts";
 }
 
 // A variant's [diagnose] tables merge with its base's name by name: one more declaration keeps the
@@ -64,7 +65,7 @@ TEST(DeclaredTolerance, AVariantAddsToItsBasesDeclarationsNameByName) {
   const auto merged = read(i3_variant(dir, "[diagnose.parameter_tolerance]\n\"motor.loss_scale\" = 0.3\n"
                                            "\"battery.r_scale\" = \"10 %\"\n"));
   EXPECT_EQ(merged.level.count("battery.v"), 1u) << "the base's level, in a table the variant does not write";
-  ASSERT_EQ(merged.parameter.size(), 2u);
+  ASSERT_EQ(merged.parameter.size(), 3u) << "the variant's two and the base's capacity";
   EXPECT_DOUBLE_EQ(merged.parameter.at("motor.loss_scale"), 0.3);
   EXPECT_DOUBLE_EQ(merged.parameter.at("battery.r_scale"), 0.1) << "the variant's value replaces the base's 40 %";
 }
@@ -135,7 +136,7 @@ TEST(DeclaredTolerance, CheckListsItAndStopsAtABadKey) {
   const ScratchDirectory dir;
   const auto good = test::run_lever({"check", source_path("models/bmw_i3.toml")});
   ASSERT_EQ(good.exit_code, 0) << good.err;
-  EXPECT_NE(good.out.find("diagnose tolerances      battery.v level 1.5 V, battery.r_scale 40 %"), std::string::npos)
+  EXPECT_NE(good.out.find("diagnose tolerances      battery.v level 1.5 V, battery.Q_cell 5 %, battery.r_scale 40 %"), std::string::npos)
       << good.out;
   const std::string bad = i3_variant(dir, "[diagnose.parameter_tolerance]\n\"body.F0\" = 0.3\n");
   const auto run = test::run_lever({"check", bad});

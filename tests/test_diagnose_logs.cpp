@@ -48,6 +48,7 @@ struct Truth {
   double ac_W = 0.0;           // an air conditioning's compressor: a constant load on the pack
   double r_scale = 1.0;        // the real pack's resistance level against the model's tables
   double level_V = 0.0;        // the real pack's voltage level above the model's (its own OCV curve)
+  double soc_capacity_Ah = 60.0;  // the capacity the logged SoC counts against (the battery management's own)
 };
 
 // The i3 with the truth's heater, hills, payload and regeneration cap. `distance`: the car's
@@ -139,11 +140,13 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     if (time <= previous) continue;  // an event's repeated row
     previous = time;
     const double heater_W = kGHeat * std::max(0.0, kSetPoint - (ambient_c + 273.15));
+    const double soc_start = s.column("battery.SOC")[0];
+    const double logged_soc = soc_start - (soc_start - s.column("battery.SOC")[k]) * 60.0 / truth.soc_capacity_Ah;
     char row[400];
     std::snprintf(row, sizeof row, "%.1f;%.3f;%.2f;%.2f;%.3f;%.3f;%.2f;%.3f;%.3f;%.1f;%.2f\n", time, s.column("body.v")[k] * 3.6,
                   logged_elevation(k),
                   s.column("motor.tau")[k], s.column("battery.v")[k] + truth.level_V, -s.column("battery.i")[k],
-                  s.column("battery.T")[k] - 273.15, 100 * s.column("battery.SOC")[k], heater_W / 1e3, ambient_c, s.column("body.a_long")[k] + vibration(generator));
+                  s.column("battery.T")[k] - 273.15, 100 * logged_soc, heater_W / 1e3, ambient_c, s.column("body.a_long")[k] + vibration(generator));
     log << row;
   }
   t.heater_J = s.column("heater.E_elec").back();
@@ -229,15 +232,17 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
 }
 
 // A summer trip with the air conditioning on (800 W), in a car whose pack is not the model's: its
-// resistance 30 % below the proxy cell's tables and its voltage 0.8 V above them, as the real
-// trips' are (models/bmw_i3/battery/README.md). The netlist trusts the pack's voltage level to
-// 1.5 V ([diagnose] level_tolerance): the load is fitted with that level free, so the voltage does
-// not size it by where the proxy's level sits, and it is not taken for an offset of the current
-// sensor, which would leave the SOC it took unexplained.
+// resistance 30 % below the proxy cell's tables, its voltage 0.8 V above them and its SoC counted
+// against 61.7 Ah, as the real trips' are (models/bmw_i3.toml). The netlist declares those
+// unknown ([diagnose]): the load is fitted with them free, so the voltage does not size it by
+// where the proxy's level sits, and it is not taken for an offset of the current sensor, which
+// would leave the SOC it took unexplained. (Here the current, fitted to its noise, outweighs the
+// SoC's slope; on the real summer trip, whose current the model misses by 1.8 A RMS, that slope
+// took 19 % of a concealed load until the capacity was declared: bench/README.md.)
 TEST(DiagnoseLogs, AnAirConditioningIsSizedWithThePacksVoltageLevelFree) {
   const ScratchDirectory dir;
   constexpr double kAc = 800.0, kSeconds = 600.0;
-  const Truth summer{.ac_W = kAc, .r_scale = 0.7, .level_V = 0.8};
+  const Truth summer{.ac_W = kAc, .r_scale = 0.7, .level_V = 0.8, .soc_capacity_Ah = 61.7};
   const TruthLog fitted = make_log(dir, "fitted", "udds", kSeconds, summer);
   const TruthLog held = make_log(dir, "held", "hwfet", 300, summer);
   const auto run = diagnose_i3(dir, {"--recording", fitted.log, "--holdout", held.log});
