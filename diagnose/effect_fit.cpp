@@ -50,19 +50,26 @@ std::vector<double> to_values(const Candidate& c, const std::vector<double>& sta
   return v;
 }
 
-// The fit's uncertainty: Gauss-Newton covariance, the residual variance per effective sample.
+// The fit's uncertainty: Gauss-Newton covariance, the residual variance per effective sample, at
+// the residual `at` after the fitted calibration (`free`). Its columns join the effect's in the
+// design matrix and the effect's block of the inverse is kept: the marginal uncertainty, with a
+// declared level or scale as free as in the fit (a load's SOC and a capacity's trade off).
 std::vector<double> uncertainty(const Candidate& c, const std::vector<int>& subset,
-                                const std::vector<std::vector<double>>& cols, const Residuals& at) {
+                                const std::vector<std::vector<double>>& cols, const Residuals& at,
+                                const Calibration& free) {
   std::vector<double> sigma(c.parameters.size(), 0.0);
-  const int k = static_cast<int>(subset.size());
+  const int k = static_cast<int>(subset.size()), m = static_cast<int>(free.columns.size());
   const std::size_t n = at.r.size();
-  if (k == 0 || n <= static_cast<std::size_t>(k)) return sigma;
-  Eigen::MatrixXd J(n, k);
-  for (int j = 0; j < k; ++j) J.col(j) = Eigen::Map<const Eigen::VectorXd>(cols[j].data(), static_cast<Eigen::Index>(n));
+  if (k == 0 || n <= static_cast<std::size_t>(k + m)) return sigma;
+  Eigen::MatrixXd J(n, k + m);
+  const auto column = [&](const std::vector<double>& col) { return Eigen::Map<const Eigen::VectorXd>(col.data(), static_cast<Eigen::Index>(n)); };
+  for (int j = 0; j < k; ++j) J.col(j) = column(cols[j]);
+  for (int j = 0; j < m; ++j) J.col(k + j) = column(*free.columns[j]);
+  const Residuals calibrated = shifted(at, free.calibrated(at.r));
   double n_eff = 0.0;
-  for (double e : effective_samples_by_channel(at)) n_eff += e;
+  for (double e : effective_samples_by_channel(calibrated)) n_eff += e;
   const double inflation = static_cast<double>(n) / std::max(n_eff, 1.0);
-  const double s2 = at.rss() / static_cast<double>(n - k) * inflation;
+  const double s2 = calibrated.rss() / static_cast<double>(n - k - m) * inflation;
   const Eigen::MatrixXd cov = (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse() * s2;
   for (int j = 0; j < k; ++j) {
     // a parameter the data do not move at all is unresolved, not exact
@@ -254,7 +261,7 @@ void refine(const FitSetup& setup, const Candidate& candidate, const std::vector
 void finish(const Candidate& candidate, const Refinement& r, const Calibration& calibration, EffectFit& fit) {
   std::vector<const std::vector<double>*> pointers;
   for (const auto& c : r.cols) pointers.push_back(&c);
-  fit.sigma = uncertainty(candidate, r.subset, r.cols, fit.residuals);
+  fit.sigma = uncertainty(candidate, r.subset, r.cols, fit.residuals, calibration.fitted_part());
   fit.calibrated = shifted(fit.residuals, jointly_calibrated(fit.residuals.r, pointers, r.lo, r.hi, r.x, calibration));
 }
 
