@@ -404,7 +404,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
                                               (scored[k].result.channel.empty() ? scored[k].result.component : scored[k].result.channel));
     const double offset = w.candidate.edit ? 0.0 : w.fit.values[0];
     d.holdout_after = figures(w.hold_runs.empty() ? hold_runs : w.hold_runs, w.result.channel, offset);
-    d.verdict.explanation = verdict_explanation(w.candidate, w.result, d.holdout_before, d.holdout_after);
+    d.verdict.explanation = verdict_explanation(w.candidate, w.result, d.holdout_before, d.holdout_after, inserted);
     for (std::size_t r = 0; r < base_runs.size(); ++r) set_after(d.traces[r], w.fit.runs[r], w.result.channel, offset);
     for (std::size_t r = 0; r < w.hold_runs.size(); ++r)
       set_after(d.traces[base_runs.size() + r], w.hold_runs[r], w.result.channel, offset);

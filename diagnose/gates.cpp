@@ -86,14 +86,14 @@ std::string verdict_without_effect(bool mismatch_flagged, const std::vector<Cand
 }
 
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
-                                const HoldoutFigures& after) {
+                                const HoldoutFigures& after, const EffectEdit& inserted) {
   std::string text;
   if (!candidate.edit)
     text = "The recording's channel " + result.channel + " carries an offset (sensor_offset), the model is right:";
   else if (candidate.per_recording)
     text = "The recordings differ " + candidate.where + " (" + result.effect +
            ", fitted per recording; the held-out recordings keep the model as written):";
-  else if (!candidate.edit(std::vector<double>(candidate.parameters.size(), 0.0)).changed.empty())
+  else if (candidate.edit(std::vector<double>(candidate.parameters.size(), 0.0)).changed.size() > inserted.changed.size())
     text = "The model has " + candidate.where + " wrong (" + result.effect + "):";
   else
     text = "The model left out " + result.effect + " " + candidate.where + ":";

@@ -46,7 +46,9 @@ std::string judge_held_out(double gain_pct, std::optional<double> energy_before,
                            double inactive_share_pct, bool* passed);
 
 std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates);
+// `inserted`: the effects found in earlier rounds, whose edit a refitting candidate's includes;
+// whether the effect changes the model's parameters or adds what it left out is its own part's.
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
-                                const HoldoutFigures& after);
+                                const HoldoutFigures& after, const EffectEdit& inserted);
 
 }  // namespace lever::diagnose

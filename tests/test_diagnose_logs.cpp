@@ -293,6 +293,9 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   EXPECT_NEAR(json_number(grade, {"parameters", "scale[winter.csv]"}), 1.0, 0.15) << run.out;
   EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
   EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
+  // in whichever round, the heater is a load the model left out, not a parameter it has wrong
+  // (a later round's edit carries the earlier effects' changes too)
+  EXPECT_NE(heater.find("The model left out ambient_load"), std::string::npos) << heater;
   const std::string revised = read_file(dir.file("out/model_revised.toml"));
   EXPECT_NE(revised.find("AmbientLoad"), std::string::npos);
   EXPECT_NE(revised.find("ElevationGrade"), std::string::npos);
