@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # lever diagnose on the real BMW i3 trips with a known effect concealed in them (bench/i3_conceal.py
 # writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
-# wavelength, a 150 kg payload and an 800 W electrical load (an air conditioning); and the winter
+# wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning); and the winter
 # trip made milder (its heater drawing half) and shorter (its first 450 s), which leave a heater
 # less evidence. Each concealed trip is fitted with the other trip, as recorded, held out. Needs
 # ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 40 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 47 min CPU
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
@@ -22,6 +22,7 @@ B30_hills15 TripB30 TripA26 --hills=15
 A26_hills5 TripA26 TripB30 --hills=5
 B30_payload150 TripB30 TripA26 --payload=150
 A26_load800 TripA26 TripB30 --load=800
+A26_load400 TripA26 TripB30 --load=400
 B30_heater_half TripB30 TripA26 --heater-scale=0.5
 B30_first450s TripB30 TripA26 --until=450"
 
