@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # lever diagnose on the real BMW i3 trips with a known effect concealed in them (bench/i3_conceal.py
 # writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
-# wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning); and the winter
-# trip made milder (its heater drawing half) and shorter (its first 450 s), which leave a heater
-# less evidence. Each concealed trip is fitted with the other trip, as recorded, held out. Needs
-# ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
+# wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning);
+# and the winter trip made milder (its heater drawing half) and shorter (its first 450 s), which
+# leave a heater less evidence. Each concealed trip is fitted with the other trip, as recorded,
+# held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
 #
 #   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 47 min CPU
 set -euo pipefail
