@@ -6,7 +6,7 @@
 # leave a heater less evidence. Each concealed trip is fitted with the other trip, as recorded,
 # held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 47 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 49 min CPU
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
@@ -21,6 +21,7 @@ cases="A26_hills15 TripA26 TripB30 --hills=15
 B30_hills15 TripB30 TripA26 --hills=15
 A26_hills5 TripA26 TripB30 --hills=5
 B30_payload150 TripB30 TripA26 --payload=150
+A26_payload150 TripA26 TripB30 --payload=150
 A26_load800 TripA26 TripB30 --load=800
 A26_load400 TripA26 TripB30 --load=400
 B30_heater_half TripB30 TripA26 --heater-scale=0.5
