@@ -62,7 +62,9 @@ std::vector<double> uncertainty(const Candidate& c, const std::vector<int>& subs
   const std::size_t n = at.r.size();
   if (k == 0 || n <= static_cast<std::size_t>(k + m)) return sigma;
   Eigen::MatrixXd J(n, k + m);
-  const auto column = [&](const std::vector<double>& col) { return Eigen::Map<const Eigen::VectorXd>(col.data(), static_cast<Eigen::Index>(n)); };
+  const auto column = [n](const std::vector<double>& col) {
+    return Eigen::Map<const Eigen::VectorXd>(col.data(), static_cast<Eigen::Index>(n));
+  };
   for (int j = 0; j < k; ++j) J.col(j) = column(cols[j]);
   for (int j = 0; j < m; ++j) J.col(k + j) = column(*free.columns[j]);
   const Residuals calibrated = shifted(at, free.calibrated(at.r));
