@@ -3,10 +3,11 @@
 # writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
 # wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning);
 # and the winter trip made milder (its heater drawing half) and shorter (its first 450 s), which
-# leave a heater less evidence. Each concealed trip is fitted with the other trip, as recorded,
-# held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two at a time.
+# leave a heater less evidence; and hills beside a load. Each concealed trip is fitted with the
+# other trip, as recorded, held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two
+# at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 49 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 66 min CPU
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
@@ -16,7 +17,7 @@ jobs=${JOBS:-1}
 mkdir -p "$out"
 source bench/i3_recorded_climate.sh
 
-# name, trip, held-out trip, what bench/i3_conceal.py adds
+# name, trip, held-out trip, what bench/i3_conceal.py adds (one option or more)
 cases="A26_hills15 TripA26 TripB30 --hills=15
 B30_hills15 TripB30 TripA26 --hills=15
 A26_hills5 TripA26 TripB30 --hills=5
@@ -25,11 +26,14 @@ A26_payload150 TripA26 TripB30 --payload=150
 A26_load800 TripA26 TripB30 --load=800
 A26_load400 TripA26 TripB30 --load=400
 B30_heater_half TripB30 TripA26 --heater-scale=0.5
-B30_first450s TripB30 TripA26 --until=450"
+B30_first450s TripB30 TripA26 --until=450
+A26_hills15_load800 TripA26 TripB30 --hills=15 --load=800
+B30_hills15_heater_half TripB30 TripA26 --hills=15 --heater-scale=0.5"
 
 run_case() {
-  local name=$1 trip=$2 held=$3 effect=$4
-  python3 bench/i3_conceal.py "$data/$trip.csv" "$out/$name.csv" "$effect" > "$out/$name.conceal.txt"
+  local name=$1 trip=$2 held=$3
+  shift 3
+  python3 bench/i3_conceal.py "$data/$trip.csv" "$out/$name.csv" "$@" > "$out/$name.conceal.txt"
   /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" "$lever" diagnose models/bmw_i3.toml \
     --map models/maps/bmw_i3_log.toml --recording "$out/$name.csv" --holdout "$data/$held.csv" \
     --report "$out/$name" > "$out/$name.log" 2>&1
