@@ -309,7 +309,7 @@ void add_regen_limit(const Model& model, const InstanceDecl& limit, std::vector<
   out.push_back(std::move(c));
 }
 
-void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
+void add_offset(const ChannelRange& channel, const DeclaredTolerances& declared_levels, std::vector<Candidate>& out) {
   Candidate c;
   c.effect = "sensor_offset";
   c.channel = channel.name;
@@ -320,10 +320,11 @@ void add_offset(const ChannelRange& channel, std::vector<Candidate>& out) {
   set_priors(c, {0.02 * r});
   // A level the netlist does not trust (a proxy cell's open-circuit curve) is calibration:
   // every other candidate is fitted with it free.
-  if (channel.level_tolerance > 0) c.parameters[0].calibrates = true, c.parameters[0].tolerance = channel.level_tolerance;
+  const auto level = declared_levels.level.find(channel.name);
+  const double declared = level == declared_levels.level.end() ? 0.0 : level->second;
+  if (declared > 0) c.parameters[0].calibrates = true, c.parameters[0].tolerance = declared;
   // An offset smaller than the channel's own noise is a calibration of the sensor, not a fault.
   const double floor = std::max(kOffsetFloorOfRange * r, channel.noise);
-  const double declared = channel.level_tolerance;
   c.immaterial = [r, floor, declared](const std::vector<double>& x, const EffectSize&) -> std::string {
     char text[200];
     if (std::abs(x[0]) < declared) {
@@ -484,7 +485,7 @@ std::vector<Candidate> candidate_library(const Model& model, const std::vector<C
     if (i.type == "BatteryPack" && has_context(context, kAmbientChannel)) add_ambient_load(i, out);
     if (i.type == "RegenLimit") add_regen_limit(model, i, out);
   }
-  for (const ChannelRange& c : offset_channels) add_offset(c, out);
+  for (const ChannelRange& c : offset_channels) add_offset(c, declared, out);
   // a declared tolerance must name a parameter whose calibration and materiality take it: the
   // scales (the road load's three coefficients and the regeneration caps are judged otherwise)
   for (const auto& [key, fraction] : declared.parameter)

@@ -63,7 +63,6 @@ struct ChannelRange {
   std::string name;
   double range = 0.0;  // max - min of the measurement (SI)
   double noise = 0.0;  // its noise sigma (SI), the sensor's own scatter
-  double level_tolerance = 0.0;  // the netlist's [diagnose] level_tolerance (SI); 0: none declared
 };
 
 // The context channels (recorded signals no model variable names, log_map.hpp) the library reads.
@@ -79,8 +78,10 @@ inline const std::string kAmbientChannel = "T_ambient";    // [K]
 // the grade of the recorded elevation (grade_profile) and a load set by the recorded ambient
 // temperature (ambient_load). With two fitting `recordings` (files as given) or more, or one and
 // recordings `held_out`: a payload of the body fitted per recording.
-// `declared`: the netlist's [diagnose] parameter_tolerance, widening a calibration parameter's
-// tolerance (a declared parameter diagnose does not calibrate by scale: InputError at its line).
+// `declared`: the netlist's [diagnose]: a channel's level_tolerance makes its offset calibration
+// (free in every fit, immaterial within it); a parameter_tolerance widens a calibration
+// parameter's tolerance (a declared parameter diagnose does not calibrate by scale: InputError at
+// its line).
 std::vector<Candidate> candidate_library(const Model& model, const std::vector<ChannelRange>& offset_channels,
                                          const std::vector<std::string>& context = {},
                                          const std::vector<std::string>& recordings = {}, bool held_out = false,

@@ -147,12 +147,10 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       for (double x : T->second) size.coldest_temperature = std::min(size.coldest_temperature, x),
                                  size.warmest_temperature = std::max(size.warmest_temperature, x);
 
-  std::vector<ChannelRange> offsets = offset_channels(base_runs, d.mismatches);
   const DeclaredTolerances declared = declared_tolerances(fitting.model_path(), *base_runs.front().model);
-  for (ChannelRange& c : offsets)
-    if (auto t = declared.level.find(c.name); t != declared.level.end()) c.level_tolerance = t->second;
-  std::vector<Candidate> library = candidate_library(*base_runs.front().model, offsets, shared_context(fitting),
-                                                     recording_files(fitting), !holdout.empty(), declared);
+  std::vector<Candidate> library =
+      candidate_library(*base_runs.front().model, offset_channels(base_runs, d.mismatches), shared_context(fitting),
+                        recording_files(fitting), !holdout.empty(), declared);
   // an effect found before is in the model now; the others are fitted together with them
   library.erase(std::remove_if(library.begin(), library.end(),
                                [&](const Candidate& c) {
