@@ -422,8 +422,8 @@ void add_grade_profile(const Model& model, const InstanceDecl& body, const std::
   out.push_back(std::move(c));
 }
 
-// A load set by the recorded ambient temperature (cabin heating below the set point, air
-// conditioning above), across the pack's terminals.
+// A load set by the recorded ambient temperature (cabin heating below AmbientLoad's T_heat, air
+// conditioning above its T_cool, nothing between), across the pack's terminals.
 void add_ambient_load(const InstanceDecl& battery, std::vector<Candidate>& out) {
   const std::string b = battery.name;
   Candidate c;
@@ -433,7 +433,7 @@ void add_ambient_load(const InstanceDecl& battery, std::vector<Candidate>& out) 
   // Up to 1000 W/K: a cabin loses 100-200 W/K in steady state, but a short trip also warms (or
   // cools) the cabin's own mass, about 100 kJ/K over its first minutes, and the sun's load on an
   // air conditioning does not scale with the temperature difference at all: 3 kW of heating at
-  // 15 C, or 800 W of cooling at 23 C, is 500 W/K. Pinned at a bound the effect would fail.
+  // 12 C, or 800 W of cooling at 25.6 C, is 500 W/K. Pinned at a bound the effect would fail.
   c.parameters = {{"G_heat", "W/K", 0.0, 0.0, 1000.0, 20.0}, {"G_cool", "W/K", 0.0, 0.0, 1000.0, 20.0}};
   set_priors(c, {150.0, 150.0});
   c.conditional = true;

@@ -3,6 +3,7 @@
 // constant-power current law, the switching instants of a known temperature ramp, a force balance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -101,6 +102,28 @@ TEST(ThermostaticLoad, SwitchesWithHysteresisAndDrawsPOnWhileOn) {
   // Hysteresis matters: with T_off = T_on = 310 K it switches off at t = 40 s instead.
   const SignalTable narrow = simulate("candidate_thermostatic_load.toml", {"load.T_off=310"});
   EXPECT_NEAR(narrow.column("load.E_elec").back(), p_drawn * 20.0, 1e-9 * P_on * 20.0);
+}
+
+// candidate_ambient_load.toml: the ambient temperature rises 1 K/s from -10 C (t = 0) to 40 C
+// (t = 50 s), where it stays to t = 60 s. The load heats at G_heat per kelvin below 18 C, cools at
+// G_cool per kelvin above 24 C and draws nothing between; over the ramp each side's energy is G
+// times half the square of the seconds it is active (28 s and 16 s), then 16 K of cooling for 10 s.
+TEST(AmbientLoad, HeatsBelowItsDeadBandCoolsAboveItAndDrawsNothingWithin) {
+  const SignalTable sim = simulate("candidate_ambient_load.toml");
+  const double G_heat = 200.0, G_cool = 100.0, T_heat = 291.15, T_cool = 297.15, v = 360.0;
+  const double guard = v * v / (v * v + 1.0);  // v_guard = 1 V
+  int heating = 0, idle = 0, cooling = 0;
+  for (std::size_t row = 0; row < sim.rows(); ++row) {
+    const double T = sim.column("load.T")[row];
+    const double P = G_heat * std::max(0.0, T_heat - T) + G_cool * std::max(0.0, T - T_cool);
+    EXPECT_NEAR(sim.column("load.P_elec")[row], P * guard, 1e-9 * G_heat) << "T = " << T;
+    heating += T < T_heat - 0.1, idle += T > T_heat + 0.1 && T < T_cool - 0.1, cooling += T > T_cool + 0.1;
+  }
+  EXPECT_GT(heating, 10);
+  EXPECT_GT(idle, 10);
+  EXPECT_GT(cooling, 10);
+  const double energy = (G_heat * 28.0 * 28.0 / 2 + G_cool * (16.0 * 16.0 / 2 + 16.0 * 10.0)) * guard;
+  EXPECT_NEAR(sim.column("load.E_elec").back(), energy, 1e-6 * energy);
 }
 
 TEST(Grade, IntoVehicleBodyAddsTheWeightComponentAtConstantSpeed) {

@@ -28,7 +28,7 @@ using lever::test::SignalTable;
 using lever::test::source_path;
 
 constexpr double kGHeat = 150.0;   // [W/K] the concealed heater
-constexpr double kSetPoint = 294.15;  // [K] AmbientLoad's default set point, 21 C
+constexpr double kHeatsBelow = 291.15;  // [K] AmbientLoad's default T_heat, 18 C
 
 // Hills: the road climbs 30 m and comes back down every kilometre (of distance, as a real road's
 // elevation is: a car at rest stays where it is).
@@ -36,7 +36,7 @@ double hill_elevation(double distance) { return 500.0 + 15.0 * (1.0 - std::cos(2
 
 // What the truth carries beyond the model as written.
 struct Truth {
-  double ambient_c = 22.0;     // constant ambient; the heater draws kGHeat*(21 C - it)
+  double ambient_c = 22.0;     // constant ambient; the heater draws kGHeat*(18 C - it)
   bool hill = false;           // on the road of hill_elevation (ElevationGrade reading it as a table)
   double payload_kg = 0.0;     // on top of the EPA test weight
   double regen_cap = 0.0;      // [N*m] RegenLimit's tau_abs at the axle (0: the model's own)
@@ -139,7 +139,7 @@ TruthLog make_log(const ScratchDirectory& dir, const std::string& name, const st
     const double time = s.time()[k];
     if (time <= previous) continue;  // an event's repeated row
     previous = time;
-    const double heater_W = kGHeat * std::max(0.0, kSetPoint - (ambient_c + 273.15));
+    const double heater_W = kGHeat * std::max(0.0, kHeatsBelow - (ambient_c + 273.15));
     const double soc_start = s.column("battery.SOC")[0];
     const double logged_soc = soc_start - (soc_start - s.column("battery.SOC")[k]) * 60.0 / truth.soc_capacity_Ah;
     char row[400];
@@ -202,8 +202,8 @@ std::string found_effect(const std::string& json, const std::string& effect) {
   return at == std::string::npos || at > json.find("\"remaining\": ", verdicts) ? "" : json.substr(at);
 }
 
-// Fitted on a winter log (2 C) and held out on a summer one (22 C, above the set point: the
-// heater is off). The heater's power follows the ambient temperature, which only the log's
+// Fitted on a winter log (2 C) and held out on a summer one (22 C, inside the ambient load's
+// dead band: the heater is off). The heater's power follows the ambient temperature, which only the log's
 // context channel carries: diagnose must name ambient_load, not a constant load (which the summer
 // log refutes), with G_heat and the energy it draws near the truth's. A spike the logger put in
 // the voltage is reported as a defect and excluded, not explained.
@@ -219,13 +219,13 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
   EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
   EXPECT_NEAR(json_number(json, {"verdict", "parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
   EXPECT_NEAR(json_number(json, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
-  EXPECT_NEAR(json_number(json, {"energy_J", "summer.csv"}), 0.0, 0.01 * winter.heater_J) << "off above the set point";
+  EXPECT_NEAR(json_number(json, {"energy_J", "summer.csv"}), 0.0, 0.01 * winter.heater_J) << "off in the dead band";
   EXPECT_NE(json.find("\"verdicts\": [{\"effect\": \"ambient_load\""), std::string::npos);
   const std::size_t defects = json.find("\"defects\": {\"winter.csv\": [{\"channel\": \"battery.v\", \"kind\": \"spike\"");
   EXPECT_NE(defects, std::string::npos) << json.substr(json.find("\"defects\""), 300);
   EXPECT_NEAR(json_number(json.substr(defects), {"t_start"}), 123.4, 0.05);
   EXPECT_NE(run.out.find("spike"), std::string::npos) << "standard output says so";
-  // the revised model runs on its own, heater unbound (20 C, below the set point: it heats a little)
+  // the revised model runs on its own, heater unbound (20 C, inside the dead band)
   const auto revised = run_lever({"simulate", dir.file("out/model_revised.toml"), "--cycle", "udds", "--stop-time", "60",
                                   "--signals", "body.v", "-o", dir.file("revised.csv")});
   EXPECT_EQ(revised.exit_code, 0) << revised.err;
@@ -256,7 +256,7 @@ TEST(DiagnoseLogs, AnAirConditioningIsSizedWithThePacksVoltageLevelFree) {
 }
 
 // Winter and summer fitted together, none held out: the heater is inactive on the summer log
-// (22 C, above the set point), which leaves it as it was. That is no reason to reject the heater;
+// (22 C, inside the dead band), which leaves it as it was. That is no reason to reject the heater;
 // a constant load, which the summer log refutes, is not named.
 TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
   const ScratchDirectory dir;
