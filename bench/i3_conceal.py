@@ -2,7 +2,7 @@
 """Conceal a known effect in a real BMW i3 trip: the log the car would have written with it.
 
     bench/i3_conceal.py TRIP.csv OUT.csv [--payload KG] [--hills METRES [--wavelength METRES]] [--load WATTS]
-                        [--heater-scale K] [--until SECONDS]
+                        [--heater-scale K] [--until SECONDS] [--ambient-shift KELVIN]
 
 --payload KG: the car carries KG more. The extra mass needs the extra force KG*(f + g*Crr) while
   the car moves, f being what the car's own accelerometer reads (the specific force
@@ -18,6 +18,9 @@
 --heater-scale K: the heater draws K times what it recorded (Heater Voltage x Heater Current), and
   its columns say so: 0.5 is a milder winter day, whose heating the model must still find.
 --until SECONDS: the trip ends there (a shorter trip, with less evidence).
+--ambient-shift KELVIN: the ambient temperature columns read KELVIN more: the same trip on a day
+  that much warmer (or, negative, cooler) on which the climate drew what it recorded. Made a
+  held-out trip, it asks what a load fitted at another temperature predicts there.
 
 Either force reaches the logged motor torque through the wheel radius and the reduction; the
 motor's electrical power grows by the extra shaft power over an efficiency (divided by it in
@@ -128,6 +131,7 @@ def main():
     parser.add_argument("--load", type=float, default=0.0, help="electrical load drawn from the pack all along, W")
     parser.add_argument("--heater-scale", type=float, default=1.0, help="the recorded heater's draw times this")
     parser.add_argument("--until", type=float, default=math.inf, help="end the trip at this time, s")
+    parser.add_argument("--ambient-shift", type=float, default=0.0, help="kelvin added to the ambient temperature columns")
     args = parser.parse_args()
 
     header, rows = read_log(args.trip)
@@ -137,6 +141,7 @@ def main():
     u_k, i_k, soc_k = column(header, "Battery Voltage"), column(header, "Battery Current"), column(header, "SoC")
     heater_u_k, heater_i_k = column(header, "Heater Voltage"), column(header, "Heater Current")
     heater_power_ks = [column(header, "Heating Power CAN"), column(header, "Heating Power LIN")]
+    ambient_ks = [k for k, name in enumerate(header) if name.startswith("Ambient Temperature")]
 
     t = [float(r[t_k]) for r in rows]
     v = [float(r[v_k]) / 3.6 for r in rows]
@@ -182,9 +187,11 @@ def main():
         d_ocv = CELLS * (ocv(socs[k]) - ocv(socs[k] - charge / Q_PACK_AS))
         r[u_k] = shifted(r[u_k], -r_fast * d_amps - r_slow * slow_amps - d_ocv, 2)
         r[soc_k] = shifted(r[soc_k], -100.0 * charge / Q_PACK_AS)  # TripB30 lacks two SoC samples: they stay missing
+        for a in ambient_ks:
+            r[a] = shifted(r[a], args.ambient_shift)
     write_log(args.out, header, rows)
     print(f"{args.trip}: {args.payload:g} kg, hills of {args.hills:g} m, a load of {args.load:g} W and the heater "
-          f"x{args.heater_scale:g} concealed, until {min(args.until, t[-1]):g} s, "
+          f"x{args.heater_scale:g} concealed, until {min(args.until, t[-1]):g} s, ambient {args.ambient_shift:+g} K, "
           f"{energy / 1e6:.3f} MJ more out of the pack, {charge / 3600:.2f} Ah; the pack's own response "
           f"{r_fast:.3f} + {r_slow:.3f} ohm -> {args.out}")
 

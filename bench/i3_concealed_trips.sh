@@ -4,10 +4,12 @@
 # wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning);
 # and the winter trip made milder (its heater drawing half) and shorter (its first 450 s), which
 # leave a heater less evidence; and hills beside a load. Each concealed trip is fitted with the
-# other trip, as recorded, held out. Needs ../shared/data/bmw_i3 (or DATA=dir); JOBS=2 runs two
-# at a time.
+# other trip, as recorded, held out; or, to ask what the winter heater predicts on a cooler summer
+# day, the other trip with its ambient temperature shifted. Needs ../shared/data/bmw_i3 (or
+# DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 66 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 75 min CPU
+#   ONLY='B30_held_.*' bench/i3_concealed_trips.sh   # the cases whose name matches
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data=${DATA:-../shared/data/bmw_i3}
@@ -17,7 +19,8 @@ jobs=${JOBS:-1}
 mkdir -p "$out"
 source bench/i3_recorded_climate.sh
 
-# name, trip, held-out trip, what bench/i3_conceal.py adds (one option or more)
+# name, trip, held-out trip, what bench/i3_conceal.py adds (none, one option or more); a held-out
+# trip written TRIP:OPTION,... is that trip as bench/i3_conceal.py writes it with those options
 cases="A26_hills15 TripA26 TripB30 --hills=15
 B30_hills15 TripB30 TripA26 --hills=15
 A26_hills5 TripA26 TripB30 --hills=5
@@ -28,14 +31,23 @@ A26_load400 TripA26 TripB30 --load=400
 B30_heater_half TripB30 TripA26 --heater-scale=0.5
 B30_first450s TripB30 TripA26 --until=450
 A26_hills15_load800 TripA26 TripB30 --hills=15 --load=800
-B30_hills15_heater_half TripB30 TripA26 --hills=15 --heater-scale=0.5"
+B30_hills15_heater_half TripB30 TripA26 --hills=15 --heater-scale=0.5
+B30_held_A26_3K_cooler TripB30 TripA26:--ambient-shift=-3
+B30_held_A26_6K_cooler TripB30 TripA26:--ambient-shift=-6"
+
+cases=$(grep -E "^(${ONLY:-.*}) " <<< "$cases")
 
 run_case() {
   local name=$1 trip=$2 held=$3
   shift 3
   python3 bench/i3_conceal.py "$data/$trip.csv" "$out/$name.csv" "$@" > "$out/$name.conceal.txt"
+  local held_log="$data/$held.csv"
+  if [[ $held == *:* ]]; then
+    held_log="$out/$name.held.csv"
+    python3 bench/i3_conceal.py "$data/${held%%:*}.csv" "$held_log" $(tr , ' ' <<< "${held#*:}") >> "$out/$name.conceal.txt"
+  fi
   /usr/bin/time -f "diagnose: %e s wall, %U s CPU, %M KB" "$lever" diagnose models/bmw_i3.toml \
-    --map models/maps/bmw_i3_log.toml --recording "$out/$name.csv" --holdout "$data/$held.csv" \
+    --map models/maps/bmw_i3_log.toml --recording "$out/$name.csv" --holdout "$held_log" \
     --report "$out/$name" > "$out/$name.log" 2>&1
   {
     echo "== $name: $(cat "$out/$name.conceal.txt"); held out $held"
