@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # lever diagnose on the real BMW i3 trips with a known effect concealed in them (bench/i3_conceal.py
 # writes the log the car would have written with it): hills of +-15 m and +-5 m over a 2 km
-# wavelength, a 150 kg payload and an electrical load of 800 or 400 W (an air conditioning);
+# wavelength, a 150 kg payload and an electrical load of 800, 400 or 250 W (an air conditioning);
 # and the winter trip made milder (its heater drawing half) and shorter (its first 450 s), which
 # leave a heater less evidence; and hills beside a load. Each concealed trip is fitted with the
 # other trip, as recorded, held out; or, to ask what the winter heater predicts on a cooler summer
 # day, the other trip with its ambient temperature shifted. Needs ../shared/data/bmw_i3 (or
 # DATA=dir); JOBS=2 runs two at a time.
 #
-#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 75 min CPU
+#   bench/i3_concealed_trips.sh [OUT]        # OUT defaults to /tmp/i3_concealed; about 82 min CPU
 #   ONLY='B30_held_.*' bench/i3_concealed_trips.sh   # the cases whose name matches
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +28,7 @@ B30_payload150 TripB30 TripA26 --payload=150
 A26_payload150 TripA26 TripB30 --payload=150
 A26_load800 TripA26 TripB30 --load=800
 A26_load400 TripA26 TripB30 --load=400
+A26_load250 TripA26 TripB30 --load=250
 B30_heater_half TripB30 TripA26 --heater-scale=0.5
 B30_first450s TripB30 TripA26 --until=450
 A26_hills15_load800 TripA26 TripB30 --hills=15 --load=800
