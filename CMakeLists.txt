@@ -24,10 +24,16 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # The library: symbolic core, solvers and writers. Globbed so that adding a file is all it takes.
 file(GLOB LEVER_SOURCES CONFIGURE_DEPENDS core/*.cpp solvers/*.cpp)
 add_library(lever_core STATIC ${LEVER_SOURCES})
-target_include_directories(lever_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(lever_core PUBLIC
-  LEVER_COMPONENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/components"
-  LEVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The checkout's and the build's paths live in one generated header rather than in -D flags on every
+# compile line, so that only the files that include it depend on where the tree is (ccache with
+# base_dir then shares objects between checkouts).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/lever_paths.hpp CONTENT
+"#pragma once
+#define LEVER_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"
+#define LEVER_COMPONENTS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/components\"
+#define LEVER_BINARY \"$<TARGET_FILE:lever>\"
+")
+target_include_directories(lever_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(lever_core PUBLIC
   Eigen3::Eigen tomlplusplus::tomlplusplus
   SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunmatrixdense
@@ -82,7 +88,6 @@ if(BUILD_TESTING)
     apps/lever/plot_heat.cpp apps/lever/plot_chrome.cpp apps/lever/plot_axis.cpp apps/lever/plot_contours.cpp
     apps/lever/plot_downsample.cpp apps/lever/svg_writer.cpp)
   target_link_libraries(lever_tests PRIVATE lever_core lever_diagnose GTest::gtest_main PkgConfig::MATIO)
-  target_compile_definitions(lever_tests PRIVATE LEVER_BINARY="$<TARGET_FILE:lever>")
   add_dependencies(lever_tests lever)
   include(GoogleTest)
   gtest_discover_tests(lever_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -11,6 +11,7 @@
 #include "core/drive_cycle.hpp"
 #include "core/model.hpp"
 #include "solvers/simulator.hpp"
+#include "lever_paths.hpp"
 
 namespace lever::bench {
 namespace {

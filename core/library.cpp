@@ -6,6 +6,7 @@
 
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
+#include "lever_paths.hpp"
 
 namespace lever {
 namespace {

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "lever_paths.hpp"
 
 namespace fs = std::filesystem;
 

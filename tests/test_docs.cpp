@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include "lever_paths.hpp"
 
 namespace {
 

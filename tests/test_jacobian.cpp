@@ -6,6 +6,7 @@
 
 #include "core/model.hpp"
 #include "tests/support/jacobian_check.hpp"
+#include "lever_paths.hpp"
 
 namespace lever {
 namespace {

@@ -3,6 +3,7 @@
 
 #include "core/model.hpp"
 #include "solvers/simulator.hpp"
+#include "lever_paths.hpp"
 
 namespace lever {
 namespace {

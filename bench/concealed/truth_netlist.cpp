@@ -5,6 +5,7 @@
 #include "core/drive_cycle.hpp"
 #include "core/json_text.hpp"
 #include "core/number_text.hpp"
+#include "lever_paths.hpp"
 
 namespace lever::concealed {
 

@@ -14,6 +14,7 @@
 
 #include "core/model.hpp"
 #include "solvers/simulator.hpp"
+#include "lever_paths.hpp"
 
 namespace lever::test {
 
