@@ -44,9 +44,10 @@ file(GLOB LEVER_DIAGNOSE_SOURCES CONFIGURE_DEPENDS diagnose/*.cpp)
 add_library(lever_diagnose STATIC ${LEVER_DIAGNOSE_SOURCES})
 target_link_libraries(lever_diagnose PUBLIC lever_core)
 
+include(cmake/plot_assets.cmake)
 file(GLOB LEVER_APP_SOURCES CONFIGURE_DEPENDS apps/lever/*.cpp)
 add_executable(lever ${LEVER_APP_SOURCES})
-target_link_libraries(lever PRIVATE lever_core lever_diagnose)
+target_link_libraries(lever PRIVATE lever_core lever_diagnose lever_plot_assets)
 if(TARGET CLI11::CLI11)
   target_link_libraries(lever PRIVATE CLI11::CLI11)
 endif()
@@ -83,11 +84,18 @@ if(BUILD_TESTING)
   # tests/test_backward_volt.cpp checks the benchmark's backward-facing Volt against the forward model
   target_sources(lever_tests PRIVATE bench/backward_volt.cpp)
   # tests/test_diagnose_report.cpp renders a Diagnosis with the app's report and plot code
-  target_sources(lever_tests PRIVATE apps/lever/diagnose_report.cpp apps/lever/diagnose_figures.cpp
-    apps/lever/plot_render.cpp apps/lever/plot_lines.cpp apps/lever/plot_map.cpp apps/lever/plot_bars.cpp
-    apps/lever/plot_heat.cpp apps/lever/plot_chrome.cpp apps/lever/plot_axis.cpp apps/lever/plot_contours.cpp
-    apps/lever/plot_downsample.cpp apps/lever/svg_writer.cpp)
-  target_link_libraries(lever_tests PRIVATE lever_core lever_diagnose GTest::gtest_main PkgConfig::MATIO)
+  set(LEVER_REPORT_SOURCES apps/lever/diagnose_report.cpp apps/lever/diagnose_figures.cpp
+    apps/lever/plot_render.cpp apps/lever/plot_page.cpp apps/lever/plot_chart_json.cpp apps/lever/plot_map.cpp
+    apps/lever/plot_bars.cpp apps/lever/plot_heat.cpp apps/lever/plot_chrome.cpp apps/lever/plot_axis.cpp
+    apps/lever/plot_contours.cpp apps/lever/plot_downsample.cpp apps/lever/svg_writer.cpp)
+  target_sources(lever_tests PRIVATE ${LEVER_REPORT_SOURCES})
+  target_link_libraries(lever_tests PRIVATE lever_core lever_diagnose lever_plot_assets GTest::gtest_main PkgConfig::MATIO)
+  # The charts in headless Chromium (tests/browser, docs/plotting.md): a report of hand-made
+  # recordings to open, and the browser tests themselves (node + playwright-core, web/).
+  add_executable(lever_sample_report tests/browser/sample_report.cpp ${LEVER_REPORT_SOURCES})
+  target_link_libraries(lever_sample_report PRIVATE lever_core lever_diagnose lever_plot_assets)
+  add_test(NAME browser_charts COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/charts.test.mjs
+           $<TARGET_FILE:lever> $<TARGET_FILE:lever_sample_report> WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(lever_tests lever)
   include(GoogleTest)
   gtest_discover_tests(lever_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -5,7 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libsundials-dev libsuitesparse-dev
-          libtomlplusplus-dev libcli11-dev libmatio-dev libgtest-dev libbenchmark-dev)
+          libtomlplusplus-dev libcli11-dev libmatio-dev libgtest-dev libbenchmark-dev
+          chromium)  # headless, for the charts' browser tests and `lever plot --png`
+command -v npm >/dev/null || packages+=(npm)  # browser libraries (web/package.json); a nodejs with npm will do
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,6 +18,9 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
+
+# uPlot, embedded in lever's HTML, and playwright-core, which drives chromium in the tests (no browser download).
+npm ci --prefix web --no-audit --no-fund --loglevel=error
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"

@@ -12,5 +12,6 @@ std::function<int()> add_inspect(CLI::App& app);
 std::function<int()> add_components(CLI::App& app);
 std::function<int()> add_diagnose(CLI::App& app);
 std::function<int()> add_check_log(CLI::App& app);
+std::function<int()> add_plot(CLI::App& app);
 
 }  // namespace lever::cli

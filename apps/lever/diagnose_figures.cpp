@@ -11,10 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string with_unit(const std::string& what, const DisplayUnit& unit) {
-  return unit.label.empty() ? what : what + " [" + unit.label + "]";
-}
-
 // A difference of two values shifts by no offset: only the scale applies.
 std::vector<double> shown(const std::vector<double>& si, const DisplayUnit& unit, bool difference = false) {
   std::vector<double> out(si.size());
@@ -67,8 +63,9 @@ std::vector<LineFigure> residual_figures(const diagnose::RecordingTraces& trace)
     const DisplayUnit unit = display_unit(trace.signals[k]);
     LineFigure f;
     f.title = trace.file + ": " + trace.signals[k] + ", measured - simulated";
-    f.x_label = "time [s]";
-    f.y_label = with_unit("residual", unit);
+    f.y_label = "residual";
+    f.y_unit = unit.label;
+    f.group = trace.file;  // one recording's panels zoom together
     f.left.push_back({trace.signals[k] + " residual", trace.time, shown(residual(trace, k), unit, true)});
     f.bands = trace.windows;
     out.push_back(std::move(f));
@@ -82,9 +79,10 @@ std::vector<LineFigure> holdout_figures(const diagnose::RecordingTraces& trace) 
     const DisplayUnit unit = display_unit(trace.signals[k]);
     LineFigure f;
     f.title = trace.file + ": " + trace.signals[k];
-    f.x_label = "time [s]";
-    f.y_label = with_unit(trace.signals[k], unit);
-    f.left.push_back({"measured", trace.time, shown(column(trace.measured, k), unit)});
+    f.y_label = trace.signals[k];
+    f.y_unit = unit.label;
+    f.group = trace.file;
+    f.left.push_back({"measured", trace.time, shown(column(trace.measured, k), unit), true});
     f.left.push_back({"model as written", trace.time, shown(column(trace.before, k), unit)});
     if (!column(trace.after, k).empty())
       f.left.push_back({"revised model", trace.time, shown(column(trace.after, k), unit)});

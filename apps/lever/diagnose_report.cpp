@@ -5,15 +5,14 @@
 #include <cstdio>
 
 #include "apps/lever/diagnose_figures.hpp"
-#include "apps/lever/plot_render.hpp"
+#include "apps/lever/plot_page.hpp"
 #include "apps/lever/svg_writer.hpp"
 
 namespace lever::cli {
 namespace {
 
+// The report's tables; the charts' own look comes with the page (plot_page.css).
 const char* kStyle =
-    "body{font-family:Helvetica,Arial,sans-serif;margin:24px;color:#222;background:#fafafa;max-width:940px}"
-    "svg.plot{display:block;margin:0 0 18px 0;border:1px solid #ddd;background:#fff}"
     "table{border-collapse:collapse;font-size:13px;margin:0 0 18px 0}"
     "td,th{border-bottom:1px solid #ddd;padding:3px 10px;text-align:left;vertical-align:top}"
     "td.num{text-align:right;font-variant-numeric:tabular-nums}"
@@ -143,7 +142,7 @@ void time_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   for (const diagnose::RecordingTraces& t : d.traces) {
     if (t.held_out) continue;
     html.text("h3", {}, t.file);
-    for (const LineFigure& f : residual_figures(t)) render_figure(html, f);
+    for (const LineFigure& f : residual_figures(t)) write_figure(html, f);
   }
 }
 
@@ -159,7 +158,7 @@ void region_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   html.text("h2", {}, "Residual over the operating region");
   const std::vector<std::string> flagged = flagged_signals(d);
   if (flagged.empty()) html.text("p", {}, "No signal was flagged in the fitting recordings.");
-  for (const std::string& s : flagged) render_figure(html, region_figure(d.traces, s));
+  for (const std::string& s : flagged) write_figure(html, region_figure(d.traces, s));
   bool any = false;
   for (const diagnose::Mismatch& m : d.mismatches) any = any || !m.regions.empty();
   if (!any) return;
@@ -184,7 +183,7 @@ void holdout_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     if (!t.held_out) continue;
     any = true;
     html.text("h3", {}, t.file);
-    for (const LineFigure& f : holdout_figures(t)) render_figure(html, f);
+    for (const LineFigure& f : holdout_figures(t)) write_figure(html, f);
   }
   if (!any) html.text("p", {}, "No held-out recordings.");
 }
@@ -218,16 +217,7 @@ void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
 
 std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::string& model_path) {
   SvgWriter html;
-  html.raw("<!DOCTYPE html>\n");
-  html.open("html", {{"lang", "en"}});
-  html.open("head");
-  html.empty("meta", {{"charset", "utf-8"}});
-  html.text("title", {}, model_path + " - lever diagnose");
-  html.open("style");
-  html.raw(std::string(kStyle) + "\n");
-  html.close();
-  html.close();
-  html.open("body");
+  open_page(html, model_path + " - lever diagnose", PageLook{kStyle});
   html.text("h1", {}, "lever diagnose: " + model_path);
   verdict_section(html, d);
   defects_section(html, d);
@@ -235,8 +225,7 @@ std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::strin
   region_section(html, d);
   holdout_section(html, d);
   candidates_section(html, d);
-  html.close();
-  html.close();
+  close_page(html);
   return html.str();
 }
 

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<const CLI::App*, std::function<int()>> actions;
   for (auto add : {lever::cli::add_check, lever::cli::add_simulate, lever::cli::add_inspect, lever::cli::add_components,
-                   lever::cli::add_diagnose, lever::cli::add_check_log}) {
+                   lever::cli::add_diagnose, lever::cli::add_check_log, lever::cli::add_plot}) {
     auto action = add(app);
     actions[app.get_subcommands({}).back()] = action;
   }

@@ -30,7 +30,8 @@ void render_bars(SvgWriter& svg, const BarFigure& figure, double height, bool ne
   rows.lo = 0;
   rows.hi = static_cast<double>(figure.names.size());
   rows.step = 1;
-  open_plot(svg, figure.title, kPlotWidth, height, nested, y);
+  open_plot(svg, figure.title, kPlotWidth, height, nested, y,
+            {{"data-kind", "bars"}, {"data-csv-header", "entry|" + figure.value_label}});
   draw_axes(svg, frame, x, rows, nullptr, figure.value_label, "", "");
   const double zero = frame.x_px(x, 0);
   svg.open("g", {{"class", "bars"}});
@@ -41,6 +42,8 @@ void render_bars(SvgWriter& svg, const BarFigure& figure, double height, bool ne
     svg.empty("rect", {{"class", "bar"},
                        {"data-name", figure.names[k]},
                        {"data-value", exact(value)},
+                       {"data-readout", figure.names[k] + " " + exact(value)},
+                       {"data-csv-row", figure.names[k] + "," + exact(value)},
                        {"x", px(std::min(zero, end))},
                        {"y", px(top)},
                        {"width", px(std::abs(end - zero))},

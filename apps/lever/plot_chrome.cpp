@@ -8,8 +8,10 @@ const std::string& series_colour(std::size_t k) {
   return colours[k % colours.size()];
 }
 
-void open_plot(SvgWriter& svg, const std::string& title, double width, double height, bool nested, double y) {
+void open_plot(SvgWriter& svg, const std::string& title, double width, double height, bool nested, double y,
+               const Attributes& extra) {
   Attributes a = {{"class", "plot"}};
+  a.insert(a.end(), extra.begin(), extra.end());
   if (nested) {
     a.push_back({"x", "0"});
     a.push_back({"y", px(y)});

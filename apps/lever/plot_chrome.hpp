@@ -11,8 +11,10 @@ namespace lever::cli {
 inline constexpr double kPlotWidth = 900;
 
 // Opens the plot's <svg> (class "plot", its title as the first text, class "title"). Nested in a
-// stacked file when `nested`, at (0, y). The caller closes it.
-void open_plot(SvgWriter& svg, const std::string& title, double width, double height, bool nested, double y);
+// stacked file when `nested`, at (0, y). `extra` adds attributes (data-kind, data-csv-header for
+// the page script). The caller closes it.
+void open_plot(SvgWriter& svg, const std::string& title, double width, double height, bool nested, double y,
+               const Attributes& extra = {});
 
 // Grid lines, the frame and the tick labels of both axes, and their labels. The frame is a
 // <rect class="frame"> carrying the ranges drawn (data-x-lo, data-x-hi, data-y-lo, data-y-hi and,

@@ -1,5 +1,7 @@
 #include "apps/lever/plot_data.hpp"
 
+#include "apps/lever/plot_panels.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -123,9 +125,13 @@ std::vector<double> column_of(VarId v, const Unit& unit, const Results& results,
 std::vector<Curve> curves(const PlotAxis& axis, const Results& results, const std::vector<VarId>& columns) {
   std::vector<Curve> out;
   for (std::size_t k = 0; k < axis.variables.size(); ++k)
-    out.push_back(Curve{axis.names[k], results.time, column_of(axis.variables[k], axis.shown, results, columns)});
+    out.push_back(Curve{axis.names[k], results.time, column_of(axis.variables[k], axis.shown, results, columns),
+                        is_reference_name(axis.names[k])});
   return out;
 }
+
+// An axis of one series is named by it; of several, by their unit alone.
+std::string axis_name(const PlotAxis& axis) { return axis.names.size() == 1 ? axis.names[0] : ""; }
 
 // Efficiency of the power x*y through a machine losing `loss`: out over in, motoring (x*y > 0)
 // x*y / (x*y + loss), generating (x*y < 0) (x*y + loss) / (x*y). At rest or without torque
@@ -210,9 +216,10 @@ std::vector<Figure> build_figures(const std::vector<BoundPlot>& plots, const Res
       case PlotKind::Lines: {
         LineFigure f;
         f.title = plot.title;
-        f.x_label = "time [s]";
-        f.y_label = in_brackets(plot.left.unit_label);
-        f.right_label = in_brackets(plot.right.unit_label);
+        f.y_label = axis_name(plot.left);
+        f.y_unit = plot.left.unit_label;
+        f.right_label = axis_name(plot.right);
+        f.right_unit = plot.right.unit_label;
         f.left = curves(plot.left, results, columns);
         f.right = curves(plot.right, results, columns);
         out.emplace_back(std::move(f));

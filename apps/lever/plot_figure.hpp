@@ -11,12 +11,21 @@ namespace lever::cli {
 struct Curve {
   std::string label;
   std::vector<double> x, y;  // same length; non-finite points are skipped when drawn
+  // What the others are compared with (a target, a measurement): drawn wide, light and dashed
+  // under them, so a line that follows it closely stays visible.
+  bool reference = false;
 };
 
+// Series over one x (time unless `scatter`), drawn by the page's charting library
+// (plot_page.js): every curve of one figure shares the x samples of the first.
 struct LineFigure {
-  std::string title, x_label, y_label, right_label;
+  std::string title;
+  std::string x_label = "time", x_unit = "s";
+  std::string y_label, y_unit, right_label, right_unit;  // an axis reads "LABEL [UNIT]"
   std::vector<Curve> left, right;  // right empty: one y axis
   std::vector<std::pair<double, double>> bands;  // x ranges shaded behind the curves (flagged windows)
+  std::string group = "time";  // figures of one group zoom, pan and hover together; "" alone
+  bool scatter = false;        // points against an x that is not time (sorted by x), no lines
 };
 
 // A loss map's efficiency at each grid node, for the shading under the operating points.

@@ -1,9 +1,11 @@
 #include "apps/lever/plot_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
-#include "apps/lever/plot_chrome.hpp"
+#include "apps/lever/plot_page.hpp"
+#include "apps/lever/plot_png.hpp"
 #include "apps/lever/plot_render.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -11,20 +13,17 @@
 namespace lever::cli {
 namespace {
 
-std::string extension_of(const std::string& path) { return std::filesystem::path(path).extension().string(); }
+constexpr double kStillWidth = 1000;
 
-std::string time_text(double t) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", t);
-  return buffer;
+// The height of every figure of a still page: the tallest kind it holds, with caption and legend.
+double still_figure_px(const PlotPage& page) {
+  double px = 440;
+  for (const Figure& f : page.figures)
+    if (!std::holds_alternative<LineFigure>(f)) px = std::max(px, figure_height(f) + 50);
+  return px;
 }
 
-const char* kStyle =
-    "body{font-family:Helvetica,Arial,sans-serif;margin:24px;color:#222;background:#fafafa}"
-    "svg.plot{display:block;margin:0 0 18px 0;border:1px solid #ddd;background:#fff}"
-    "table.summary{border-collapse:collapse;font-size:13px}"
-    "table.summary td,table.summary th{border-bottom:1px solid #ddd;padding:3px 10px;text-align:left}"
-    "table.summary td.value{text-align:right;font-variant-numeric:tabular-nums}";
+std::string extension_of(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
 void summary_table(SvgWriter& html, const PlotPage& page) {
   if (page.summary.empty()) return;
@@ -49,55 +48,35 @@ void summary_table(SvgWriter& html, const PlotPage& page) {
 
 }  // namespace
 
-void check_plot_path(const std::string& path) {
+void check_plot_path(const std::string& path, const std::string& option) {
   const std::string ext = extension_of(path);
-  if (ext != ".html" && ext != ".svg")
-    throw InputError("--plot '" + path + "': unknown extension '" + ext + "'; expected .html or .svg");
+  if (ext != ".html" && ext != ".png")
+    throw InputError(option + " '" + path + "': unknown extension '" + ext + "'; expected .html or .png");
 }
 
-std::string plot_html(const PlotPage& page) {
+std::string plot_html(const PlotPage& page, bool still) {
   SvgWriter html;
-  html.raw("<!DOCTYPE html>\n");
-  html.open("html", {{"lang", "en"}});
-  html.open("head");
-  html.empty("meta", {{"charset", "utf-8"}});
-  html.text("title", {}, page.model + " - lever");
-  html.open("style");
-  html.raw(std::string(kStyle) + "\n");
-  html.close();
-  html.close();
-  html.open("body");
+  PageLook look;
+  look.still = still;
+  look.figure_px = still_figure_px(page);
+  open_page(html, page.model + " - lever", look);
   html.text("h1", {}, page.model);
-  html.text("p", {}, "lever simulate, " + time_text(page.start_time) + " s to " + time_text(page.stop_time) + " s");
-  for (const Figure& figure : page.figures) render_figure(html, figure);
-  summary_table(html, page);
-  html.close();
-  html.close();
+  if (!page.subtitle.empty()) html.text("p", {}, page.subtitle);
+  for (const Figure& figure : page.figures) write_figure(html, figure);
+  if (!still) summary_table(html, page);
+  close_page(html);
   return html.str();
-}
-
-std::string plot_svg(const PlotPage& page) {
-  double height = 0;
-  for (const Figure& figure : page.figures) height += figure_height(figure);
-  SvgWriter svg;
-  svg.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  svg.open("svg", {{"xmlns", "http://www.w3.org/2000/svg"},
-                   {"width", px(kPlotWidth)},
-                   {"height", px(height)},
-                   {"viewBox", "0 0 " + px(kPlotWidth) + " " + px(height)}});
-  svg.text("title", {}, page.model + " - lever");
-  double y = 0;
-  for (const Figure& figure : page.figures) {
-    render_figure(svg, figure, true, y);
-    y += figure_height(figure);
-  }
-  svg.close();
-  return svg.str();
 }
 
 void write_plot_file(const std::string& path, const PlotPage& page) {
   check_plot_path(path);
-  const std::string text = extension_of(path) == ".svg" ? plot_svg(page) : plot_html(page);
+  if (extension_of(path) == ".png") {
+    // The heading, then one fixed-height box per figure (plot_page.css, body.static).
+    const double height = 110 + page.figures.size() * (still_figure_px(page) + 18);
+    write_page_png(plot_html(page, true), kStillWidth, height, path);
+    return;
+  }
+  const std::string text = plot_html(page);
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 

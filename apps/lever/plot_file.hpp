@@ -1,5 +1,5 @@
-// The file `lever simulate --plot` writes: an HTML page (the plots inline, then the summary
-// table) or one SVG with the plots stacked. Self-contained: no scripts, fonts or styles fetched.
+// The file `lever simulate --plot` and `lever plot` write: an HTML page (the figures as charts,
+// then the summary table), self-contained, or a still PNG of it (headless Chromium, plot_png.hpp).
 #pragma once
 #include <string>
 #include <vector>
@@ -11,17 +11,17 @@ namespace lever::cli {
 
 struct PlotPage {
   std::string model;
-  double start_time = 0, stop_time = 0;
+  std::string subtitle;  // "lever simulate, 0 s to 1369 s"
   std::vector<Figure> figures;
   std::vector<SummaryEntry> summary;
   std::vector<double> summary_values;
 };
 
-// Throws InputError naming the path unless it ends in .html or .svg.
-void check_plot_path(const std::string& path);
+// Throws InputError naming the path unless it ends in .html or .png (`option` names the flag).
+void check_plot_path(const std::string& path, const std::string& option = "--plot");
 
-std::string plot_html(const PlotPage& page);
-std::string plot_svg(const PlotPage& page);
+// `still`: for a picture, no buttons, every figure one height (plot_page.hpp).
+std::string plot_html(const PlotPage& page, bool still = false);
 
 // By the extension, written atomically (InputError for an unwritable path).
 void write_plot_file(const std::string& path, const PlotPage& page);

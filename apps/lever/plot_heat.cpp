@@ -53,7 +53,10 @@ void render_heat(SvgWriter& svg, const HeatFigure& figure, double height, bool n
     if (std::isfinite(v)) magnitude = std::max(magnitude, std::abs(v));
   if (magnitude == 0) magnitude = 1;  // all zero (or empty): any scale shows white
   const std::size_t ny = figure.y_edges.size() < 2 ? 0 : figure.y_edges.size() - 1;
-  open_plot(svg, figure.title, kPlotWidth, height, nested, y);
+  open_plot(svg, figure.title, kPlotWidth, height, nested, y,
+            {{"data-kind", "heat"},
+             {"data-csv-header", figure.x_label + " from|to|" + figure.y_label + " from|to|" + figure.value_label +
+                                     "|samples"}});
   svg.open("g", {{"class", "heat-map"}});
   for (std::size_t i = 0; i + 1 < figure.x_edges.size(); ++i)
     for (std::size_t j = 0; j < ny; ++j) {
@@ -61,6 +64,8 @@ void render_heat(SvgWriter& svg, const HeatFigure& figure, double height, bool n
       if (!std::isfinite(v)) continue;
       const double left = frame.x_px(x, figure.x_edges[i]), top = frame.y_px(yaxis, figure.y_edges[j + 1]);
       const std::size_t count = figure.counts.empty() ? 0 : figure.counts[i * ny + j];
+      const std::string readout =
+          value_text(v) + " " + figure.value_label + " (" + std::to_string(count) + " samples)";
       svg.open("rect", {{"class", "heat-cell"},
                         {"x", px(left)},
                         {"y", px(top)},
@@ -68,8 +73,12 @@ void render_heat(SvgWriter& svg, const HeatFigure& figure, double height, bool n
                         {"height", px(frame.y_px(yaxis, figure.y_edges[j]) - top)},
                         {"fill", diverging_colour(v / magnitude)},
                         {"data-value", exact(v)},
-                        {"data-count", std::to_string(count)}});
-      svg.text("title", {}, value_text(v) + " " + figure.value_label + " (" + std::to_string(count) + " samples)");
+                        {"data-count", std::to_string(count)},
+                        {"data-readout", readout},
+                        {"data-csv-row", exact(figure.x_edges[i]) + "," + exact(figure.x_edges[i + 1]) + "," +
+                                             exact(figure.y_edges[j]) + "," + exact(figure.y_edges[j + 1]) + "," +
+                                             exact(v) + "," + std::to_string(count)}});
+      svg.text("title", {}, readout);
       svg.close();
     }
   svg.close();

@@ -58,6 +58,8 @@ void draw_tiles(SvgWriter& svg, const Frame& frame, const AxisRange& x, const Ax
       const auto [x0, x1] = tile(map.x, i);
       const auto [y0, y1] = tile(map.y, j);
       const double left = frame.x_px(x, x0), top = frame.y_px(y, y1);
+      char loss[48];
+      std::snprintf(loss, sizeof loss, ", loss %.4g W", map.loss[i * map.y.size() + j]);
       svg.open("rect", {{"class", "map-cell"},
                         {"x", px(left)},
                         {"y", px(top)},
@@ -67,7 +69,11 @@ void draw_tiles(SvgWriter& svg, const Frame& frame, const AxisRange& x, const Ax
                         {"data-u1", exact(map.u1[i])},
                         {"data-u2", exact(map.u2[j])},
                         {"data-loss", exact(map.loss[i * map.y.size() + j])},
-                        {"data-efficiency", exact(eta)}});
+                        {"data-efficiency", exact(eta)},
+                        {"data-readout", "efficiency " + percent(eta, 1) + loss},
+                        {"data-csv-row", exact(map.x[i]) + "," + exact(map.y[j]) + "," + exact(map.u1[i]) + "," +
+                                             exact(map.u2[j]) + "," + exact(map.loss[i * map.y.size() + j]) + "," +
+                                             exact(eta)}});
       char where[96];
       std::snprintf(where, sizeof where, "(%.4g, %.4g): ", map.x[i], map.y[j]);
       svg.text("title", {}, where + percent(eta, 1));
@@ -129,7 +135,9 @@ void render_map(SvgWriter& svg, const MapFigure& figure, double height, bool nes
     ys.insert(ys.end(), c.y.begin(), c.y.end());
   }
   const AxisRange x = nice_range(xs, 10), yaxis = nice_range(ys, 8);
-  open_plot(svg, figure.title, kPlotWidth, height, nested, y);
+  open_plot(svg, figure.title, kPlotWidth, height, nested, y,
+            {{"data-kind", "map"},
+             {"data-csv-header", figure.x_label + "|" + figure.y_label + "|u1 (SI)|u2 (SI)|loss [W]|efficiency"}});
   if (shaded) draw_tiles(svg, frame, x, yaxis, figure.map);
   draw_axes(svg, frame, x, yaxis, nullptr, figure.x_label, figure.y_label, "");
   if (shaded) {

@@ -7,6 +7,7 @@
 #include "apps/lever/commands.hpp"
 #include "apps/lever/plot_data.hpp"
 #include "apps/lever/plot_file.hpp"
+#include "apps/lever/plot_model_signals.hpp"
 #include "apps/lever/summary_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/drive_cycle.hpp"
@@ -127,7 +128,8 @@ std::function<int()> add_simulate(CLI::App& app) {
                   "column map (.toml) reading the --cycle file as a foreign log: the column it maps to the "
                   "DriveCycle's output (cycle.v_target) drives the model, in its unit (docs/diagnose.md)");
   cmd->add_option("--summary-json", args->summary_json, "write the netlist's [summary] values to this JSON file");
-  cmd->add_option("--plot", args->plot, "draw the netlist's [plots] into this file: .html (with the summary) or .svg");
+  cmd->add_option("--plot", args->plot, "draw the netlist's [plots] (without one: the states and --signals) into this file: "
+                  ".html (interactive, with the summary) or .png");
   return [args]() {
     const auto start = std::chrono::steady_clock::now();
     NetlistEdit edit;
@@ -144,15 +146,18 @@ std::function<int()> add_simulate(CLI::App& app) {
     if (log_cycle) log_cycle->check(*model);
     // Resolved before the run, so a misspelt plot fails in a second, not after the cycle.
     std::vector<BoundPlot> plots;
+    std::vector<VarId> plain_plot;  // without [plots]: the states and --signals, one panel per unit
     if (!args->plot.empty()) {
       plots = bind_plots(read_plot_specs(args->model), *model);
-      if (plots.empty()) throw InputError("--plot: the netlist has no [plots] section", SourceLoc{args->model});
+      if (plots.empty()) plain_plot = default_plot_variables(*model, args->signals);
     }
     std::vector<VarId> outputs = args->signals.empty() ? model->observable_variables() : model->signals(args->signals);
     const std::size_t requested = outputs.size();
     for (const SummaryEntry& e : model->summary)
       if (std::find(outputs.begin(), outputs.end(), e.variable) == outputs.end()) outputs.push_back(e.variable);
-    for (VarId v : plot_variables(plots))
+    std::vector<VarId> plotted = plot_variables(plots);
+    plotted.insert(plotted.end(), plain_plot.begin(), plain_plot.end());
+    for (VarId v : plotted)
       if (std::find(outputs.begin(), outputs.end(), v) == outputs.end()) outputs.push_back(v);
     const Settings& s = model->netlist.settings;
     SimulationOptions options{s.start_time, args->stop_time.value_or(s.stop_time), args->interval.value_or(s.interval),
@@ -167,10 +172,14 @@ std::function<int()> add_simulate(CLI::App& app) {
     const auto solved = std::chrono::steady_clock::now();
     const std::vector<double> summary =
         evaluate_summary(model->summary, results.time, summary_samples(results, outputs, model->summary));
-    if (!plots.empty())
-      write_plot_file(args->plot, PlotPage{model->netlist.name, options.start_time, options.stop_time,
-                                           build_figures(plots, results, outputs, model->summary, summary),
+    if (!args->plot.empty()) {
+      char span[96];
+      std::snprintf(span, sizeof span, "lever simulate, %g s to %g s", options.start_time, options.stop_time);
+      write_plot_file(args->plot, PlotPage{model->netlist.name, span,
+                                           plots.empty() ? default_figures(results, outputs, *model, plain_plot)
+                                                         : build_figures(plots, results, outputs, model->summary, summary),
                                            model->summary, summary});
+    }
     keep_first_signals(results, requested);
     if (args->output.empty()) print_csv(results);
     else write_results(results, args->output);

@@ -1,0 +1,82 @@
+#include "apps/lever/plot_page.hpp"
+
+#include "apps/lever/plot_assets.hpp"
+#include "apps/lever/plot_chart_json.hpp"
+#include "apps/lever/plot_render.hpp"
+
+namespace lever::cli {
+namespace {
+
+// Inline <script> text must not close its element early.
+std::string script_safe(std::string_view code) {
+  std::string out(code);
+  for (std::size_t at; (at = out.find("</script")) != std::string::npos;) out.replace(at, 2, "<\\/");
+  return out;
+}
+
+const char* kind_of(const Figure& figure) {
+  if (std::holds_alternative<MapFigure>(figure)) return "map";
+  if (std::holds_alternative<HeatFigure>(figure)) return "heat";
+  return "bars";
+}
+
+std::string title_of(const Figure& figure) {
+  return std::visit([](const auto& f) { return f.title; }, figure);
+}
+
+void caption(SvgWriter& html, const std::string& title) {
+  html.open("figcaption");
+  html.text("span", {{"class", "title"}}, title);
+  html.text("span", {{"class", "tools"}}, "");
+  html.close();
+}
+
+void line_chart(SvgWriter& html, const LineFigure& f) {
+  html.open("figure", {{"class", "chart lines"}, {"data-title", f.title}, {"data-group", f.group}});
+  caption(html, f.title);
+  html.raw("<script type=\"application/json\" class=\"chart-spec\">" + chart_spec_json(f) + "</script>\n");
+  html.raw("<script type=\"application/json\" class=\"chart-data\">" + chart_data_json(f) + "</script>\n");
+  html.text("div", {{"class", "plot-area"}}, "");
+  html.text("p", {{"class", "hint"}},
+            "Drag across to zoom, wheel to zoom about the cursor, shift-drag to pan, double-click to reset; "
+            "click a legend entry to hide or show its series.");
+  html.close();
+}
+
+void svg_chart(SvgWriter& html, const Figure& figure) {
+  html.open("figure", {{"class", std::string("chart svg ") + kind_of(figure)}, {"data-title", title_of(figure)}});
+  caption(html, title_of(figure));
+  render_figure(html, figure);
+  html.text("div", {{"class", "readout"}}, "");
+  html.close();
+}
+
+}  // namespace
+
+void open_page(SvgWriter& html, const std::string& title, const PageLook& look) {
+  html.raw("<!DOCTYPE html>\n");
+  html.open("html", {{"lang", "en"}});
+  html.open("head");
+  html.empty("meta", {{"charset", "utf-8"}});
+  html.text("title", {}, title);
+  html.open("style");
+  html.raw(std::string(uplot_css()) + "\n" + std::string(page_css()) + "\n" + look.extra_css + "\n");
+  if (look.still) html.raw(":root{--static-height:" + px(look.figure_px) + "px}\n");
+  html.close();
+  html.close();
+  html.open("body", look.still ? Attributes{{"class", "static"}} : Attributes{});
+}
+
+void write_figure(SvgWriter& html, const Figure& figure) {
+  if (const auto* lines = std::get_if<LineFigure>(&figure)) line_chart(html, *lines);
+  else svg_chart(html, figure);
+}
+
+void close_page(SvgWriter& html) {
+  html.raw("<script>" + script_safe(uplot_js()) + "</script>\n");
+  html.raw("<script>" + script_safe(page_js()) + "</script>\n");
+  html.close();
+  html.close();
+}
+
+}  // namespace lever::cli
