@@ -1,7 +1,8 @@
 // lever diagnose's report.html from a Diagnosis built by hand: self-contained, one shaded band per
 // flagged window and signal, every candidate and held-out figure shown, the region map's cells the
-// mean residual as % of range, NaN samples gaps (never "NaN" text), and long recordings drawn
-// downsampled so the page stays small.
+// mean residual as % of range, NaN samples gaps (null in the chart data, never "NaN" text), and
+// long recordings kept whole in the charts' data (the page thins only what it draws). What the
+// charts do in a browser: tests/browser/charts.test.mjs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,12 +87,32 @@ Diagnosis small_diagnosis() {
   return d;
 }
 
+// The report without the text of its <script> elements (uPlot, the page's script, the chart data).
+std::string markup_of(std::string html) {
+  for (std::size_t at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) {
+    const std::size_t open_end = html.find('>', at) + 1;
+    html.erase(open_end, html.find("</script>", open_end) - open_end);
+  }
+  return html;
+}
+
+// The text of each chart's <script class="chart-KIND"> (spec or data), in page order.
+std::vector<std::string> chart_json(const std::string& html, const std::string& kind) {
+  std::vector<std::string> out;
+  const std::string start = "class=\"chart-" + kind + "\">";
+  for (std::size_t at = html.find(start); at != std::string::npos; at = html.find(start, at + 1))
+    out.push_back(html.substr(at + start.size(), html.find("</script>", at) - at - start.size()));
+  return out;
+}
+
 TEST(DiagnoseReport, IsSelfContained) {
-  std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "models/volt.toml");
+  const std::string page = lever::cli::diagnosis_report_html(small_diagnosis(), "models/volt.toml");
+  for (const char* fetch : {"fetch(", "XMLHttpRequest", "import("}) EXPECT_EQ(page.find(fetch), std::string::npos) << fetch;
+  std::string html = markup_of(page);
   // The SVG namespace is a name, not a fetch; nothing else may point outside the page.
   const std::string ns = "xmlns=\"http://www.w3.org/2000/svg\"";
   for (std::size_t at = html.find(ns); at != std::string::npos; at = html.find(ns)) html.erase(at, ns.size());
-  for (const char* outside : {"http", "src=", "href", "<script", "<link", "url(", "@import"})
+  for (const char* outside : {"http", "src=", "href", "<link", "url(", "@import"})
     EXPECT_EQ(html.find(outside), std::string::npos) << outside;
 }
 
@@ -155,15 +176,19 @@ TEST(DiagnoseReport, ListsTheEffectsFoundAndTheRecordingDefects) {
 TEST(DiagnoseReport, OneBandPerFlaggedWindowInEachResidualPlot) {
   const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
   // Two windows on the fitting recording's two signals; the held-out recording has none.
-  EXPECT_EQ(count(html, "class=\"band\""), 4u);
-  EXPECT_EQ(count(html, "data-x0=\"20\" data-x1=\"30\""), 2u);
-  EXPECT_EQ(count(html, "data-x0=\"60\" data-x1=\"70\""), 2u);
+  std::size_t with_bands = 0, without = 0;
+  for (const std::string& spec : chart_json(html, "spec")) {
+    with_bands += spec.find("\"bands\":[[20,30],[60,70]]") != std::string::npos;
+    without += spec.find("\"bands\":[]") != std::string::npos;
+  }
+  EXPECT_EQ(with_bands, 2u);
+  EXPECT_EQ(without, 2u) << "the held-out recording's two charts";
 }
 
 TEST(DiagnoseReport, RegionMapCellsAreMeanResidualOverRange) {
   const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
   // One map, for the one flagged signal: residual 1 K over a 10 K range is 10 % in every cell.
-  EXPECT_EQ(count(html, "battery.T: mean residual over the operating region"), 1u);
+  EXPECT_EQ(count(html, "data-title=\"battery.T: mean residual over the operating region\""), 1u);
   EXPECT_EQ(count(html, "body.v: mean residual over the operating region"), 0u);
   std::size_t cells = 0;
   const std::string cell = "class=\"heat-cell\"";
@@ -176,14 +201,18 @@ TEST(DiagnoseReport, RegionMapCellsAreMeanResidualOverRange) {
 
 TEST(DiagnoseReport, NaNSamplesAreGapsNotText) {
   const std::string html = lever::cli::diagnosis_report_html(small_diagnosis(), "m.toml");
-  EXPECT_EQ(html.find("NaN"), std::string::npos);
-  EXPECT_EQ(html.find("nan"), std::string::npos);
-  // The gap splits body.v's residual line in two; battery.T's stays one line.
-  EXPECT_EQ(count(html, "data-series=\"body.v residual\""), 2u);
-  EXPECT_EQ(count(html, "data-series=\"battery.T residual\""), 1u);
+  const std::string markup = markup_of(html);
+  EXPECT_EQ(markup.find("NaN"), std::string::npos);
+  EXPECT_EQ(markup.find("nan"), std::string::npos);
+  // body.v's six missing samples are six nulls in its residual chart (a gap in the line); battery.T has none.
+  const std::vector<std::string> data = chart_json(html, "data");
+  ASSERT_EQ(data.size(), 4u);
+  for (const std::string& d : data) EXPECT_EQ(d.find("NaN"), std::string::npos);
+  EXPECT_EQ(count(data[0], "null"), 6u);
+  EXPECT_EQ(count(data[1], "null"), 0u);
 }
 
-TEST(DiagnoseReport, LongRecordingsAreDownsampled) {
+TEST(DiagnoseReport, LongRecordingsKeepEverySampleInTheChartData) {
   // Three recordings of five signals, 20000 samples each (2000 s at 10 Hz).
   Diagnosis d = small_diagnosis();
   d.traces.clear();
@@ -197,14 +226,15 @@ TEST(DiagnoseReport, LongRecordingsAreDownsampled) {
     d.traces.push_back(std::move(t));
   }
   const std::string html = lever::cli::diagnosis_report_html(d, "m.toml");
-  EXPECT_LT(html.size(), 2'000'000u);
-  std::size_t longest = 0;  // points of the longest polyline
-  for (std::size_t at = html.find("points=\""); at != std::string::npos; at = html.find("points=\"", at + 1)) {
-    const std::size_t end = html.find('"', at + 8);
-    longest = std::max(longest, count(html.substr(at + 8, end - at - 8), " ") + 1);
+  // Every sample of every chart: 2 fitting recordings x 5 residuals (time, residual) and 1 held out
+  // x 5 (time, measured, before, after), each column 20000 long.
+  const std::vector<std::string> data = chart_json(html, "data");
+  ASSERT_EQ(data.size(), 15u);
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    EXPECT_EQ(count(data[k], ","), (k < 10 ? 2 : 4) * 20000u - 1) << "chart " << k;
   }
-  EXPECT_LE(longest, 2000u);
-  EXPECT_GT(longest, 100u) << "still a line, not a few points";
+  // Series at a float's precision keep the page to a few bytes a sample.
+  EXPECT_LT(html.size(), 9'000'000u);
   std::cout << "report of 3 x 5 x 20000 samples: " << html.size() << " bytes\n";
 }
 

@@ -1,7 +1,9 @@
-// lever simulate --plot: the file is well-formed; lines, operating points, the efficiency shading
-// and bars are where the signals, the loss table and the summary put them; bad [plots] are
-// InputErrors at their file:line. Pixels are mapped back to values through the ranges the file
-// itself declares on each plot's frame, so a wrong transform, range or unit shows.
+// lever simulate --plot: the page is well-formed; the time series' chart data are every sample of
+// the signals, in the display unit asked for; operating points, the efficiency shading and bars
+// are where the signals, the loss table and the summary put them; bad [plots] are InputErrors at
+// their file:line. SVG pixels are mapped back to values through the ranges the file itself
+// declares on each plot's frame, so a wrong transform, range or unit shows. (What the charts do
+// in a browser: tests/browser/charts.test.mjs.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,8 +46,48 @@ std::string unescape(std::string s) {
   return s;
 }
 
-// Every element in document order. Fails the test on an unbalanced or malformed tag.
-std::vector<Element> parse_markup(const std::string& doc) {
+// The page without the text of its <script> elements (JavaScript and JSON are not markup).
+std::string without_script_text(std::string doc) {
+  for (std::size_t at = doc.find("<script"); at != std::string::npos; at = doc.find("<script", at + 1)) {
+    const std::size_t open_end = doc.find('>', at) + 1, close = doc.find("</script>", open_end);
+    doc.erase(open_end, close - open_end);
+  }
+  return doc;
+}
+
+// The text of every <script> element of class `cls` (the chart spec or data JSON), in order.
+std::vector<std::string> script_texts(const std::string& doc, const std::string& cls) {
+  std::vector<std::string> out;
+  const std::string start = "<script type=\"application/json\" class=\"" + cls + "\">";
+  for (std::size_t at = doc.find(start); at != std::string::npos; at = doc.find(start, at + 1)) {
+    const std::size_t from = at + start.size();
+    out.push_back(doc.substr(from, doc.find("</script>", from) - from));
+  }
+  return out;
+}
+
+// A chart's data, [[x...], [y...], ...]: numbers and null (NaN), as plot_chart_json.cpp writes them.
+std::vector<std::vector<double>> data_columns(const std::string& json) {
+  std::vector<std::vector<double>> out;
+  std::size_t at = 1;  // past the outer '['
+  while ((at = json.find('[', at)) != std::string::npos) {
+    const std::size_t end = json.find(']', at);
+    std::vector<double>& column = out.emplace_back();
+    for (std::size_t p = at + 1; p < end;) {
+      const std::size_t comma = std::min(json.find(',', p), end);
+      const std::string cell = json.substr(p, comma - p);
+      column.push_back(cell == "null" ? NAN : std::strtod(cell.c_str(), nullptr));
+      p = comma + 1;
+    }
+    at = end + 1;
+  }
+  return out;
+}
+
+// Every element in document order, script text left out. Fails the test on an unbalanced or
+// malformed tag.
+std::vector<Element> parse_markup(const std::string& page) {
+  const std::string doc = without_script_text(page);
   std::vector<Element> out;
   std::vector<std::string> open;
   std::vector<int> plot_stack;  // for each open <svg>: its plot index (or the enclosing one)
@@ -110,10 +152,11 @@ std::vector<const Element*> select(const std::vector<Element>& doc, int plot, co
   return out;
 }
 
+// The figures' titles, charts and SVG alike, in page order.
 std::vector<std::string> titles(const std::vector<Element>& doc) {
   std::vector<std::string> out;
   for (const Element& e : doc)
-    if (e.tag == "text" && e.has("class") && e.at("class") == "title") out.push_back(e.text);
+    if (e.tag == "figure" && e.has("data-title")) out.push_back(e.at("data-title"));
   return out;
 }
 
@@ -140,17 +183,6 @@ struct Axes {
   double half_pixel_y2() const { return 0.5 * (y2_hi - y2_lo) / height; }
 };
 
-std::vector<std::pair<double, double>> polyline_points(const Element& polyline) {
-  std::vector<std::pair<double, double>> out;
-  std::istringstream in(polyline.at("points"));
-  std::string pair;
-  while (in >> pair) {
-    const std::size_t comma = pair.find(',');
-    out.emplace_back(std::strtod(pair.c_str(), nullptr), std::strtod(pair.c_str() + comma + 1, nullptr));
-  }
-  return out;
-}
-
 const Element& frame_of(const std::vector<Element>& doc, int plot) {
   const auto frames = select(doc, plot, "rect", "frame");
   EXPECT_EQ(frames.size(), 1u);
@@ -171,98 +203,83 @@ std::string plot_file(const ScratchDirectory& dir, const std::string& model, con
   return read_file(dir.file(name));
 }
 
-TEST(Plots, HtmlPageIsWellFormedWithOneSvgPerPlotTheTitlesAndTheSummary) {
+TEST(Plots, HtmlPageIsWellFormedWithAChartPerPlotTheTitlesAndTheSummary) {
   const ScratchDirectory dir;
   const std::string html = plot_file(dir, test_model("plots_signals.toml"), "signals.html");
   const std::vector<Element> doc = parse_markup(html);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_EQ(plot_count(doc), 3);
-  EXPECT_EQ(select(doc, -1, "svg").size(), 0u) << "every <svg> is a plot";
   EXPECT_EQ(titles(doc), (std::vector<std::string>{"Ramp and sine", "Ramp in percent", "Areas"}));
+  EXPECT_EQ(script_texts(html, "chart-spec").size(), 2u) << "two time-series charts";
+  EXPECT_EQ(plot_count(doc), 1) << "the bars stay SVG";
   EXPECT_EQ(select(doc, -1, "table", "summary").size(), 1u);
-  // Self-contained: nothing loaded from elsewhere.
-  EXPECT_EQ(html.find("<script"), std::string::npos);
-  EXPECT_EQ(html.find("<link"), std::string::npos);
-  EXPECT_EQ(html.find("href="), std::string::npos);
-  EXPECT_EQ(html.find("src="), std::string::npos);
+  // Self-contained: uPlot and the page's script inline, nothing loaded from elsewhere.
+  const std::string markup = without_script_text(html);
+  for (const char* outside : {"<link", "href=", "src=", "url(", "@import"})
+    EXPECT_EQ(markup.find(outside), std::string::npos) << outside;
+  for (const char* fetch : {"fetch(", "XMLHttpRequest", "import("})
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  EXPECT_NE(html.find("var uPlot="), std::string::npos) << "uPlot embedded";
   EXPECT_EQ(dir.entries().size(), 2u) << "no temporary file left beside the plot and the CSV";
 }
 
-TEST(Plots, SvgFileStacksThePlotsInOneSvg) {
+TEST(Plots, SvgOutputIsGoneWithTheHandDrawnLines) {
   const ScratchDirectory dir;
-  const std::string svg = plot_file(dir, test_model("plots_signals.toml"), "signals.svg");
-  const std::vector<Element> doc = parse_markup(svg);
-  ASSERT_FALSE(doc.empty());
-  EXPECT_EQ(doc[0].tag, "svg");
-  EXPECT_EQ(doc[0].at("xmlns"), "http://www.w3.org/2000/svg");
-  EXPECT_EQ(plot_count(doc), 3);
-  EXPECT_EQ(titles(doc), (std::vector<std::string>{"Ramp and sine", "Ramp in percent", "Areas"}));
-  // Stacked: each plot starts where the one above ends.
-  double y = 0;
-  for (const Element& e : doc)
-    if (e.tag == "svg" && e.plot >= 0) {
-      EXPECT_NEAR(e.number("y"), y, 1e-9);
-      y += e.number("height");
-    }
-  EXPECT_NEAR(doc[0].number("height"), y, 1e-9);
+  const test::CliRun run = run_lever({"simulate", test_model("plots_signals.toml"), "-o", dir.file("run.csv"),
+                                      "--plot", dir.file("plots.svg")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(".html or .png"), std::string::npos) << run.err;
+  EXPECT_TRUE(dir.entries().empty());
 }
 
-TEST(Plots, LinePointsMapBackToTheRampAndTheSineWithinHalfAPixel) {
+TEST(Plots, ChartDataAreEverySampleOfTheRampAndTheSine) {
   const ScratchDirectory dir;
-  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_signals.toml"), "s.svg"));
-  const Axes axes(frame_of(doc, 0));
-  const auto series = select(doc, 0, "polyline", "series");
-  ASSERT_EQ(series.size(), 2u);
-  EXPECT_EQ(series[0]->at("data-series"), "ramp.y");
-  EXPECT_EQ(series[0]->at("data-axis"), "left");
-  EXPECT_EQ(series[1]->at("data-series"), "sine.y");
-  EXPECT_EQ(series[1]->at("data-axis"), "right");
-  for (const Element* line : series) {
-    const auto points = polyline_points(*line);
-    // 10,001 rows are thinned to at most 2,000 points, from the first row to the last.
-    EXPECT_LE(points.size(), 2000u);
-    EXPECT_GE(points.size(), 1000u);
-    EXPECT_NEAR(axes.x(points.front().first), 0.0, axes.half_pixel_x());
-    EXPECT_NEAR(axes.x(points.back().first), 10.0, axes.half_pixel_x());
-    const bool right = line->at("data-axis") == "right";
-    double previous = -1;
-    for (const auto& [px, py] : points) {
-      const double t = axes.x(px);
-      EXPECT_GT(t, previous) << "points in time order";
-      previous = t;
-      // Each point is a sample: its pixel is the value's, up to the writer's 0.01 px rounding.
-      if (right) EXPECT_NEAR(axes.y2(py), sine(t), axes.half_pixel_y2()) << t;
-      else EXPECT_NEAR(axes.y(py), ramp(t), axes.half_pixel_y()) << t;
-    }
+  const std::string html = plot_file(dir, test_model("plots_signals.toml"), "s.html");
+  const std::vector<std::string> specs = script_texts(html, "chart-spec");
+  ASSERT_EQ(specs.size(), 2u);
+  EXPECT_NE(specs[0].find("{\"label\":\"ramp.y\",\"unit\":\"\",\"axis\":0,\"role\":\"line\"}"), std::string::npos)
+      << specs[0];
+  EXPECT_NE(specs[0].find("{\"label\":\"sine.y\",\"unit\":\"\",\"axis\":1,\"role\":\"line\"}"), std::string::npos)
+      << specs[0];
+  const auto columns = data_columns(script_texts(html, "chart-data")[0]);
+  ASSERT_EQ(columns.size(), 3u) << "time, ramp, sine";
+  // All 10,001 rows (the page thins only what it draws), each the signal at its time to a float's
+  // precision.
+  ASSERT_EQ(columns[0].size(), 10001u);
+  for (std::size_t k = 0; k < columns[0].size(); ++k) {
+    const double t = columns[0][k];
+    EXPECT_NEAR(t, 0.001 * k, 1e-9);
+    EXPECT_NEAR(columns[1][k], ramp(t), 1e-6) << t;
+    EXPECT_NEAR(columns[2][k], sine(t), 1e-6) << t;
   }
-  // Thinning keeps the sine's peaks: its highest and lowest points are within half a pixel of +-1.5.
-  double highest = -10, lowest = 10;
-  for (const auto& [px, py] : polyline_points(*series[1])) {
-    highest = std::max(highest, axes.y2(py));
-    lowest = std::min(lowest, axes.y2(py));
-  }
-  EXPECT_NEAR(highest, 1.5, axes.half_pixel_y2());
-  EXPECT_NEAR(lowest, -1.5, axes.half_pixel_y2());
 }
 
 TEST(Plots, ADisplayUnitConvertsTheValuesAndLabelsTheAxis) {
   const ScratchDirectory dir;
-  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_signals.toml"), "s.svg"));
-  const Axes axes(frame_of(doc, 1));
-  const auto series = select(doc, 1, "polyline", "series");
-  ASSERT_EQ(series.size(), 1u);
-  for (const auto& [px, py] : polyline_points(*series[0]))
-    EXPECT_NEAR(axes.y(py), 100 * ramp(axes.x(px)), axes.half_pixel_y());
-  const auto labels = select(doc, 1, "text", "y-label");
-  ASSERT_EQ(labels.size(), 1u);
-  EXPECT_EQ(labels[0]->text, "[%]");
+  const std::string html = plot_file(dir, test_model("plots_signals.toml"), "s.html");
+  const std::string spec = script_texts(html, "chart-spec").at(1);
+  EXPECT_NE(spec.find("\"axes\":[{\"label\":\"ramp.y\",\"unit\":\"%\"}]"), std::string::npos) << spec;
+  const auto columns = data_columns(script_texts(html, "chart-data").at(1));
+  ASSERT_EQ(columns.size(), 2u);
+  for (std::size_t k = 0; k < columns[0].size(); k += 97) EXPECT_NEAR(columns[1][k], 100 * ramp(columns[0][k]), 1e-4);
+}
+
+TEST(Plots, ATargetIsDrawnAsTheReferenceUnderTheLineThatFollowsIt) {
+  const ScratchDirectory dir;
+  const std::string html =
+      plot_file(dir, test::source_path("models/volt_ev.toml"), "volt.html", {"--stop-time", "20"});
+  const std::string speed = script_texts(html, "chart-spec").at(0);
+  EXPECT_NE(speed.find("\"label\":\"cycle.v_target\",\"unit\":\"km/h\",\"axis\":0,\"role\":\"reference\""),
+            std::string::npos)
+      << speed;
+  EXPECT_NE(speed.find("\"label\":\"body.v\",\"unit\":\"km/h\",\"axis\":0,\"role\":\"line\""), std::string::npos)
+      << speed;
 }
 
 TEST(Plots, BarsEqualTheSummaryGroup) {
   const ScratchDirectory dir;
-  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_signals.toml"), "s.svg"));
-  const Axes axes(frame_of(doc, 2));
-  const auto bars = select(doc, 2, "rect", "bar");
+  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_signals.toml"), "s.html"));
+  const Axes axes(frame_of(doc, 0));
+  const auto bars = select(doc, 0, "rect", "bar");
   ASSERT_EQ(bars.size(), 2u) << "area.ramp and area.late; not peak, outside the group";
   const std::map<std::string, double> expected = {{"ramp", 14.0}, {"late", 0.25}};
   for (const Element* bar : bars) {
@@ -291,7 +308,7 @@ TEST(Plots, OperatingPointSitsAtItsSpeedAndTorque) {
 
 TEST(Plots, EfficiencyShadingIsTheLossTablesEfficiencyAtEachGridNode) {
   const ScratchDirectory dir;
-  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_machine.toml"), "m.svg"));
+  const std::vector<Element> doc = parse_markup(plot_file(dir, test_model("plots_machine.toml"), "m.html"));
   const Axes axes(frame_of(doc, 0));
   const auto cells = select(doc, 0, "rect", "map-cell");
   EXPECT_EQ(cells.size(), 15u) << "3 speeds x 5 torques in plots_loss.csv";
@@ -363,11 +380,11 @@ TEST(Plots, UnknownPlotKindIsAnInputErrorAtItsLine) {
 
 TEST(Plots, UnknownExtensionAndUnwritablePathAreInputErrors) {
   const ScratchDirectory dir;
-  const test::CliRun png = run_lever({"simulate", test_model("plots_signals.toml"), "-o", dir.file("run.csv"),
-                                      "--plot", dir.file("plots.png")});
-  EXPECT_EQ(png.exit_code, 2);
-  EXPECT_NE(png.err.find("plots.png"), std::string::npos) << png.err;
-  EXPECT_NE(png.err.find(".html or .svg"), std::string::npos) << png.err;
+  const test::CliRun pdf = run_lever({"simulate", test_model("plots_signals.toml"), "-o", dir.file("run.csv"),
+                                      "--plot", dir.file("plots.pdf")});
+  EXPECT_EQ(pdf.exit_code, 2);
+  EXPECT_NE(pdf.err.find("plots.pdf"), std::string::npos) << pdf.err;
+  EXPECT_NE(pdf.err.find(".html or .png"), std::string::npos) << pdf.err;
   const std::string nowhere = dir.file("missing/plots.html");
   const test::CliRun unwritable =
       run_lever({"simulate", test_model("plots_signals.toml"), "-o", dir.file("run.csv"), "--plot", nowhere});
@@ -375,12 +392,14 @@ TEST(Plots, UnknownExtensionAndUnwritablePathAreInputErrors) {
   EXPECT_NE(unwritable.err.find("cannot write '" + nowhere + "'"), std::string::npos) << unwritable.err;
 }
 
-TEST(Plots, ANetlistWithoutPlotsIsAnInputError) {
+TEST(Plots, ANetlistWithoutPlotsDrawsItsStatesAndTheSignalsAskedFor) {
   const ScratchDirectory dir;
-  const test::CliRun run = run_lever({"simulate", test_model("summary_signals.toml"), "-o", dir.file("run.csv"),
-                                      "--plot", dir.file("plots.html")});
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("no [plots]"), std::string::npos) << run.err;
+  // rc_discharge: one state, the capacitor's voltage; --signals adds the resistor's current.
+  const std::string html = plot_file(dir, test_model("rc_discharge.toml"), "rc.html", {"--signals", "resistor.i"});
+  const std::vector<std::string> specs = script_texts(html, "chart-spec");
+  ASSERT_EQ(specs.size(), 2u) << "one panel per unit: V, then A";
+  EXPECT_NE(specs[0].find("\"label\":\"capacitor.v\",\"unit\":\"V\""), std::string::npos) << specs[0];
+  EXPECT_NE(specs[1].find("\"label\":\"resistor.i\",\"unit\":\"A\""), std::string::npos) << specs[1];
 }
 
 TEST(Plots, VoltPlotsHaveTheIssuesFigures) {
@@ -392,18 +411,25 @@ TEST(Plots, VoltPlotsHaveTheIssuesFigures) {
                                                    "SOC and pack temperature",
                                                    "MGA operating points over its efficiency map",
                                                    "MGB operating points over its efficiency map", "Energy split"}));
-  EXPECT_EQ(plot_count(doc), 6);
+  EXPECT_EQ(plot_count(doc), 3) << "two maps and the bars; the rest are charts";
   // The maps are shaded from the motors' loss tables, and the energy split has one bar per entry.
-  EXPECT_GT(select(doc, 3, "rect", "map-cell").size(), 100u);
-  EXPECT_GT(select(doc, 4, "rect", "map-cell").size(), 100u);
-  EXPECT_FALSE(select(doc, 4, "circle", "point").empty());
+  EXPECT_GT(select(doc, 0, "rect", "map-cell").size(), 100u);
+  EXPECT_GT(select(doc, 1, "rect", "map-cell").size(), 100u);
+  EXPECT_FALSE(select(doc, 1, "circle", "point").empty());
   std::size_t energy_entries = 0;
   std::istringstream netlist(read_file(test::source_path("models/volt_ev.toml")));
   for (std::string line; std::getline(netlist, line);) energy_entries += line.rfind("energy_MJ.", 0) == 0;
-  EXPECT_EQ(select(doc, 5, "rect", "bar").size(), energy_entries);
+  EXPECT_EQ(select(doc, 2, "rect", "bar").size(), energy_entries);
   EXPECT_GE(energy_entries, 10u);
-  // Speed in km/h: the UDDS reaches 40 km/h within its first minute (the frame's range covers it).
-  EXPECT_GE(Axes(frame_of(doc, 0)).y_hi, 40.0);
+  // Speed in km/h: the target's fastest in the first minute is the cycle file's (m/s there).
+  double fastest = 0;
+  std::istringstream cycle(read_file(test::source_path("models/cycles/udds.csv")));
+  std::string row;
+  std::getline(cycle, row);  // cycSecs,cycMps,...
+  while (std::getline(cycle, row))
+    if (std::strtod(row.c_str(), nullptr) <= 60) fastest = std::max(fastest, std::strtod(row.c_str() + row.find(',') + 1, nullptr));
+  const auto speed = data_columns(script_texts(html, "chart-data").at(0));
+  EXPECT_NEAR(*std::max_element(speed[2].begin(), speed[2].end()), 3.6 * fastest, 1e-4);
 }
 
 }  // namespace

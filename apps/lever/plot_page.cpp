@@ -24,6 +24,7 @@ std::string title_of(const Figure& figure) {
   return std::visit([](const auto& f) { return f.title; }, figure);
 }
 
+// The title (an SVG figure draws its own) and the place for the page script's buttons.
 void caption(SvgWriter& html, const std::string& title) {
   html.open("figcaption");
   html.text("span", {{"class", "title"}}, title);
@@ -45,7 +46,7 @@ void line_chart(SvgWriter& html, const LineFigure& f) {
 
 void svg_chart(SvgWriter& html, const Figure& figure) {
   html.open("figure", {{"class", std::string("chart svg ") + kind_of(figure)}, {"data-title", title_of(figure)}});
-  caption(html, title_of(figure));
+  caption(html, "");
   render_figure(html, figure);
   html.text("div", {{"class", "readout"}}, "");
   html.close();

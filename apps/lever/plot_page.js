@@ -302,5 +302,10 @@
   }
   // Charts that join a group later than the first take its range (they start on their own data).
   for (const members of groups.values()) if (members.length) follow(members[0]);
+  window.addEventListener("resize", () => {
+    for (const c of charts)
+      if (c.plot) c.plot.setSize({ width: c.figure.querySelector(".plot-area").clientWidth, height: c.plot.height });
+  });
   window.leverChartsReady = true;
+  window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: every chart drawn
 })();

@@ -1,0 +1,38 @@
+// Time to first paint of lever's HTML pages in headless Debian chromium (playwright-core, web/):
+//   node bench/plot_paint.mjs [--runs N] PAGE.html...
+// For each page, N fresh loads (new page, cold JavaScript state) and their medians of
+//   first-contentful-paint  the browser's paint timing entry, and
+//   charts drawn            performance.now() when the page script has built every chart,
+// both from the start of navigation. bench/plot_paint.sh makes the pages the README reports.
+import { launch, open } from "../tests/browser/browser.mjs";
+import fs from "node:fs";
+
+const args = process.argv.slice(2);
+let runs = 5;
+if (args[0] === "--runs") runs = Number(args[1]), args.splice(0, 2);
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+const browser = await launch();
+console.log("| page | size [MB] | charts | first contentful paint [ms] | charts drawn [ms] |");
+console.log("|---|---:|---:|---:|---:|");
+for (const file of args) {
+  const paint = [], drawn = [];
+  let charts = 0;
+  for (let r = 0; r < runs; ++r) {
+    const { page, errors } = await open(browser, file);
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => setTimeout(done, 0))));
+    const t = await page.evaluate(() => ({
+      fcp: performance.getEntriesByName("first-contentful-paint")[0]?.startTime ?? NaN,
+      drawn: window.leverChartsReadyAt,
+      charts: window.leverCharts.length,
+    }));
+    if (errors.length) throw new Error(file + ": " + errors.join("; "));
+    paint.push(t.fcp);
+    drawn.push(t.drawn);
+    charts = t.charts;
+    await page.close();
+  }
+  const mb = (fs.statSync(file).size / 1e6).toFixed(2);
+  console.log(`| ${file} | ${mb} | ${charts} | ${median(paint).toFixed(0)} | ${median(drawn).toFixed(0)} |`);
+}
+await browser.close();

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# First paint of the two pages issue 27 names, in headless chromium (bench/plot_paint.mjs):
+#  - the Volt on the UDDS, every MGA, MGB, battery and vehicle (body, wheel, axle) signal on a 1 s grid;
+#  - a diagnose report of three 10 Hz recordings the UDDS's length (1369 s, five signals each, the
+#    third held out), written from a hand-made Diagnosis by lever_sample_report (the report's own code).
+# Usage: bench/plot_paint.sh [BUILD_DIR]   (default build; needs lever and lever_sample_report built)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$build/lever" simulate models/volt_ev.toml --cycle udds --interval 1 -o "$out/udds.csv" >/dev/null
+"$build/lever" plot "$out/udds.csv" --netlist models/volt_ev.toml --signals 'mga.*,mgb.*,battery.*,body.*,wheel.*,axle.*' \
+  -o "$out/volt_udds.html"
+"$build/lever_sample_report" "$out/report_3x10Hz.html" 3 1369 10
+node bench/plot_paint.mjs --runs 5 "$out/volt_udds.html" "$out/report_3x10Hz.html"
