@@ -226,15 +226,17 @@ TEST(DiagnoseReport, LongRecordingsKeepEverySampleInTheChartData) {
     d.traces.push_back(std::move(t));
   }
   const std::string html = lever::cli::diagnosis_report_html(d, "m.toml");
-  // Every sample of every chart: 2 fitting recordings x 5 residuals (time, residual) and 1 held out
-  // x 5 (time, measured, before, after), each column 20000 long.
+  // Every sample of every chart: 2 fitting recordings x 5 residuals and 1 held out x 5 (measured,
+  // before, after), each column 20000 long; the time column once, shared by consecutive charts of
+  // the same times (here the three recordings').
   const std::vector<std::string> data = chart_json(html, "data");
   ASSERT_EQ(data.size(), 15u);
-  for (std::size_t k = 0; k < data.size(); ++k) {
-    EXPECT_EQ(count(data[k], ","), (k < 10 ? 2 : 4) * 20000u - 1) << "chart " << k;
-  }
+  for (std::size_t k = 0; k < data.size(); ++k) EXPECT_EQ(count(data[k], ","), (k < 10 ? 1 : 3) * 20000u - 1) << k;
+  const std::vector<std::string> times = chart_json(html, "x");
+  ASSERT_EQ(times.size(), 1u);
+  for (const std::string& t : times) EXPECT_EQ(count(t, ","), 20000u - 1);
   // Series at a float's precision keep the page to a few bytes a sample.
-  EXPECT_LT(html.size(), 9'000'000u);
+  EXPECT_LT(html.size(), 7'000'000u);
   std::cout << "report of 3 x 5 x 20000 samples: " << html.size() << " bytes\n";
 }
 

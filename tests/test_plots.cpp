@@ -84,6 +84,19 @@ std::vector<std::vector<double>> data_columns(const std::string& json) {
   return out;
 }
 
+// Line chart k's columns [x, y...]: its series, after the x column it names (data-x), which the
+// charts of one x share.
+std::vector<std::vector<double>> chart_columns(const std::string& html, std::size_t k) {
+  std::size_t at = 0;
+  for (std::size_t n = 0; n <= k; ++n) at = html.find("<figure class=\"chart lines\"", n ? at + 1 : 0);
+  if (at == std::string::npos) return {};
+  const std::size_t x_at = html.find("data-x=\"", at) + 8;
+  const std::size_t x_index = std::strtoul(html.c_str() + x_at, nullptr, 10);
+  std::vector<std::vector<double>> out = data_columns("[" + script_texts(html, "chart-x").at(x_index) + "]");
+  for (auto& y : data_columns(script_texts(html, "chart-data").at(k))) out.push_back(std::move(y));
+  return out;
+}
+
 // Every element in document order, script text left out. Fails the test on an unbalanced or
 // malformed tag.
 std::vector<Element> parse_markup(const std::string& page) {
@@ -240,7 +253,7 @@ TEST(Plots, ChartDataAreEverySampleOfTheRampAndTheSine) {
       << specs[0];
   EXPECT_NE(specs[0].find("{\"label\":\"sine.y\",\"unit\":\"\",\"axis\":1,\"role\":\"line\"}"), std::string::npos)
       << specs[0];
-  const auto columns = data_columns(script_texts(html, "chart-data")[0]);
+  const auto columns = chart_columns(html, 0);
   ASSERT_EQ(columns.size(), 3u) << "time, ramp, sine";
   // All 10,001 rows (the page thins only what it draws), each the signal at its time to a float's
   // precision.
@@ -258,7 +271,7 @@ TEST(Plots, ADisplayUnitConvertsTheValuesAndLabelsTheAxis) {
   const std::string html = plot_file(dir, test_model("plots_signals.toml"), "s.html");
   const std::string spec = script_texts(html, "chart-spec").at(1);
   EXPECT_NE(spec.find("\"axes\":[{\"label\":\"ramp.y\",\"unit\":\"%\"}]"), std::string::npos) << spec;
-  const auto columns = data_columns(script_texts(html, "chart-data").at(1));
+  const auto columns = chart_columns(html, 1);
   ASSERT_EQ(columns.size(), 2u);
   for (std::size_t k = 0; k < columns[0].size(); k += 97) EXPECT_NEAR(columns[1][k], 100 * ramp(columns[0][k]), 1e-4);
 }
@@ -428,7 +441,7 @@ TEST(Plots, VoltPlotsHaveTheIssuesFigures) {
   std::getline(cycle, row);  // cycSecs,cycMps,...
   while (std::getline(cycle, row))
     if (std::strtod(row.c_str(), nullptr) <= 60) fastest = std::max(fastest, std::strtod(row.c_str() + row.find(',') + 1, nullptr));
-  const auto speed = data_columns(script_texts(html, "chart-data").at(0));
+  const auto speed = chart_columns(html, 0);
   EXPECT_NEAR(*std::max_element(speed[2].begin(), speed[2].end()), 3.6 * fastest, 1e-4);
 }
 

@@ -136,13 +136,13 @@ void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   holdout_table(html, d);
 }
 
-void time_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+void time_section(ChartPage& html, const diagnose::Diagnosis& d) {
   html.text("h2", {}, "Residual over time");
   html.text("p", {}, "Measured minus simulated (model as written); shaded: the flagged mismatch windows.");
   for (const diagnose::RecordingTraces& t : d.traces) {
     if (t.held_out) continue;
     html.text("h3", {}, t.file);
-    for (const LineFigure& f : residual_figures(t)) write_figure(html, f);
+    for (const LineFigure& f : residual_figures(t)) html.figure(f);
   }
 }
 
@@ -154,11 +154,11 @@ std::vector<std::string> flagged_signals(const diagnose::Diagnosis& d) {
   return out;
 }
 
-void region_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+void region_section(ChartPage& html, const diagnose::Diagnosis& d) {
   html.text("h2", {}, "Residual over the operating region");
   const std::vector<std::string> flagged = flagged_signals(d);
   if (flagged.empty()) html.text("p", {}, "No signal was flagged in the fitting recordings.");
-  for (const std::string& s : flagged) write_figure(html, region_figure(d.traces, s));
+  for (const std::string& s : flagged) html.figure(region_figure(d.traces, s));
   bool any = false;
   for (const diagnose::Mismatch& m : d.mismatches) any = any || !m.regions.empty();
   if (!any) return;
@@ -176,14 +176,14 @@ void region_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   html.close();
 }
 
-void holdout_section(SvgWriter& html, const diagnose::Diagnosis& d) {
+void holdout_section(ChartPage& html, const diagnose::Diagnosis& d) {
   html.text("h2", {}, "Held-out recordings, before and after");
   bool any = false;
   for (const diagnose::RecordingTraces& t : d.traces) {
     if (!t.held_out) continue;
     any = true;
     html.text("h3", {}, t.file);
-    for (const LineFigure& f : holdout_figures(t)) write_figure(html, f);
+    for (const LineFigure& f : holdout_figures(t)) html.figure(f);
   }
   if (!any) html.text("p", {}, "No held-out recordings.");
 }
@@ -216,8 +216,7 @@ void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
 }  // namespace
 
 std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::string& model_path) {
-  SvgWriter html;
-  open_page(html, model_path + " - lever diagnose", PageLook{kStyle});
+  ChartPage html(model_path + " - lever diagnose", PageLook{kStyle});
   html.text("h1", {}, "lever diagnose: " + model_path);
   verdict_section(html, d);
   defects_section(html, d);
@@ -225,8 +224,7 @@ std::string diagnosis_report_html(const diagnose::Diagnosis& d, const std::strin
   region_section(html, d);
   holdout_section(html, d);
   candidates_section(html, d);
-  close_page(html);
-  return html.str();
+  return html.finish();
 }
 
 }  // namespace lever::cli

@@ -79,18 +79,28 @@ std::string chart_spec_json(const LineFigure& f) {
   return out + "]}";
 }
 
-std::string chart_data_json(const LineFigure& f) {
+const std::vector<double>& chart_x(const LineFigure& f) {
+  static const std::vector<double> none;
   const Curve* first = !f.left.empty() ? &f.left.front() : !f.right.empty() ? &f.right.front() : nullptr;
+  return first ? first->x : none;
+}
+
+std::string chart_x_json(const std::vector<double>& x) {
+  std::string out;
+  append_column(out, x, true);
+  return out;
+}
+
+std::string chart_series_json(const LineFigure& f) {
+  const std::vector<double>& x = chart_x(f);
   std::string out = "[";
-  append_column(out, first ? first->x : std::vector<double>{}, true);
   for (const auto* curves : {&f.left, &f.right})
     for (const Curve& c : *curves) {
-      if (c.x != first->x)
-        throw std::logic_error("chart '" + f.title + "': curve '" + c.label + "' does not share the x of '" +
-                               first->label + "'");
+      if (c.x != x)
+        throw std::logic_error("chart '" + f.title + "': curve '" + c.label + "' does not share the x of the first");
       std::vector<double> y = c.y;  // a curve with fewer samples (none recorded) is missing the rest
-      y.resize(c.x.size(), std::numeric_limits<double>::quiet_NaN());
-      out += ',';
+      y.resize(x.size(), std::numeric_limits<double>::quiet_NaN());
+      out += out.size() > 1 ? "," : "";
       append_column(out, y, false);
     }
   return out + "]";

@@ -55,17 +55,15 @@ void check_plot_path(const std::string& path, const std::string& option) {
 }
 
 std::string plot_html(const PlotPage& page, bool still) {
-  SvgWriter html;
   PageLook look;
   look.still = still;
   look.figure_px = still_figure_px(page);
-  open_page(html, page.model + " - lever", look);
+  ChartPage html(page.model + " - lever", look);
   html.text("h1", {}, page.model);
   if (!page.subtitle.empty()) html.text("p", {}, page.subtitle);
-  for (const Figure& figure : page.figures) write_figure(html, figure);
+  for (const Figure& figure : page.figures) html.figure(figure);
   if (!still) summary_table(html, page);
-  close_page(html);
-  return html.str();
+  return html.finish();
 }
 
 void write_plot_file(const std::string& path, const PlotPage& page) {

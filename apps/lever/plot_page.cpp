@@ -32,18 +32,6 @@ void caption(SvgWriter& html, const std::string& title) {
   html.close();
 }
 
-void line_chart(SvgWriter& html, const LineFigure& f) {
-  html.open("figure", {{"class", "chart lines"}, {"data-title", f.title}, {"data-group", f.group}});
-  caption(html, f.title);
-  html.raw("<script type=\"application/json\" class=\"chart-spec\">" + chart_spec_json(f) + "</script>\n");
-  html.raw("<script type=\"application/json\" class=\"chart-data\">" + chart_data_json(f) + "</script>\n");
-  html.text("div", {{"class", "plot-area"}}, "");
-  html.text("p", {{"class", "hint"}},
-            "Drag across to zoom, wheel to zoom about the cursor, shift-drag to pan, double-click to reset; "
-            "click a legend entry to hide or show its series.");
-  html.close();
-}
-
 void svg_chart(SvgWriter& html, const Figure& figure) {
   html.open("figure", {{"class", std::string("chart svg ") + kind_of(figure)}, {"data-title", title_of(figure)}});
   caption(html, "");
@@ -54,30 +42,50 @@ void svg_chart(SvgWriter& html, const Figure& figure) {
 
 }  // namespace
 
-void open_page(SvgWriter& html, const std::string& title, const PageLook& look) {
-  html.raw("<!DOCTYPE html>\n");
-  html.open("html", {{"lang", "en"}});
-  html.open("head");
-  html.empty("meta", {{"charset", "utf-8"}});
-  html.text("title", {}, title);
-  html.open("style");
-  html.raw(std::string(uplot_css()) + "\n" + std::string(page_css()) + "\n" + look.extra_css + "\n");
-  if (look.still) html.raw(":root{--static-height:" + px(look.figure_px) + "px}\n");
-  html.close();
-  html.close();
-  html.open("body", look.still ? Attributes{{"class", "static"}} : Attributes{});
+ChartPage::ChartPage(const std::string& title, const PageLook& look) {
+  raw("<!DOCTYPE html>\n");
+  open("html", {{"lang", "en"}});
+  open("head");
+  empty("meta", {{"charset", "utf-8"}});
+  text("title", {}, title);
+  open("style");
+  raw(std::string(uplot_css()) + "\n" + std::string(page_css()) + "\n" + look.extra_css + "\n");
+  if (look.still) raw(":root{--static-height:" + px(look.figure_px) + "px}\n");
+  close();
+  close();
+  open("body", look.still ? Attributes{{"class", "static"}} : Attributes{});
 }
 
-void write_figure(SvgWriter& html, const Figure& figure) {
-  if (const auto* lines = std::get_if<LineFigure>(&figure)) line_chart(html, *lines);
-  else svg_chart(html, figure);
+void ChartPage::figure(const LineFigure& f) {
+  const std::vector<double>& x = chart_x(f);
+  if (x_columns_ == 0 || x != last_x_) {
+    raw("<script type=\"application/json\" class=\"chart-x\">" + chart_x_json(x) + "</script>\n");
+    last_x_ = x;
+    ++x_columns_;
+  }
+  open("figure", {{"class", "chart lines"}, {"data-title", f.title}, {"data-group", f.group},
+                  {"data-x", std::to_string(x_columns_ - 1)}});
+  caption(*this, f.title);
+  raw("<script type=\"application/json\" class=\"chart-spec\">" + chart_spec_json(f) + "</script>\n");
+  raw("<script type=\"application/json\" class=\"chart-data\">" + chart_series_json(f) + "</script>\n");
+  text("div", {{"class", "plot-area"}}, "");
+  text("p", {{"class", "hint"}},
+       "Drag across to zoom, wheel to zoom about the cursor, shift-drag to pan, double-click to reset; "
+       "click a legend entry to hide or show its series.");
+  close();
 }
 
-void close_page(SvgWriter& html) {
-  html.raw("<script>" + script_safe(uplot_js()) + "</script>\n");
-  html.raw("<script>" + script_safe(page_js()) + "</script>\n");
-  html.close();
-  html.close();
+void ChartPage::figure(const Figure& figure) {
+  if (const auto* lines = std::get_if<LineFigure>(&figure)) ChartPage::figure(*lines);
+  else svg_chart(*this, figure);
+}
+
+const std::string& ChartPage::finish() {
+  raw("<script>" + script_safe(uplot_js()) + "</script>\n");
+  raw("<script>" + script_safe(page_js()) + "</script>\n");
+  close();
+  close();
+  return str();
 }
 
 }  // namespace lever::cli

@@ -3,6 +3,7 @@
 // become interactive charts (plot_page.js); maps, heat maps and bars stay SVG, with a read-out.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "apps/lever/plot_figure.hpp"
 #include "apps/lever/svg_writer.hpp"
@@ -17,13 +18,23 @@ struct PageLook {
   double figure_px = 430;
 };
 
-// <!DOCTYPE html>, <html>, <head> (title, styles), and opens <body>.
-void open_page(SvgWriter& html, const std::string& title, const PageLook& look = {});
+// A page being written: markup through the SvgWriter it is, figures through figure(). Opens with
+// <!DOCTYPE html>, <html>, <head> (title, styles) and <body>.
+class ChartPage : public SvgWriter {
+ public:
+  explicit ChartPage(const std::string& title, const PageLook& look = {});
 
-// One <figure class="chart ..."> per figure.
-void write_figure(SvgWriter& html, const Figure& figure);
+  // One <figure class="chart ..."> per figure. Charts with the x of the chart before share its
+  // column in the page (a report's panels of one recording).
+  void figure(const Figure& figure);
+  void figure(const LineFigure& figure);
 
-// The scripts (uPlot, then the page's), and closes <body> and <html>.
-void close_page(SvgWriter& html);
+  // The scripts (uPlot, then the page's), </body></html>, and the page's text.
+  const std::string& finish();
+
+ private:
+  std::vector<double> last_x_;
+  int x_columns_ = 0;
+};
 
 }  // namespace lever::cli

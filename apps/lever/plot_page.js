@@ -7,12 +7,15 @@
 // entry hides or shows its series. The SVG figures (efficiency maps, heat maps, bars) get a
 // read-out of the cursor's coordinates and of the cell under it. Every figure saves as PNG and as
 // the CSV of its data. uPlot draws paths with at most a few points per pixel column, so a series
-// of 10^5 samples costs what its width does; the data themselves stay whole (hover, CSV).
+// of 10^5 samples costs what its width does; the data themselves stay whole (hover, CSV). A chart
+// is built when it comes near the window (those in view before the first paint), so a long
+// report opens as fast as its first screen.
 (function () {
   "use strict";
+  const scriptStartedAt = performance.now();
   const charts = [];  // {figure, spec, data, plot, group}
   window.leverCharts = charts;
-  const groups = new Map();  // group key -> charts sharing a time range
+  const groups = new Map();  // group key -> {members: charts sharing a time range, range: {min, max} or null}
   const colours = ["#1c5fa8", "#d4511e", "#2b8a3e", "#8e3ba8", "#b8860b", "#0f7c8c", "#c2185b", "#5d6d7e"];
   const staticPage = document.body.classList.contains("static");
 
@@ -50,19 +53,20 @@
     return { min: x[0], max: x[x.length - 1] };
   }
 
-  // Sets the x range of every chart in the group (the one that moved already has it).
+  // Sets the x range of every chart in the group (the one that moved already has it); a chart
+  // not built yet takes the group's range when it is.
   let following = false;
   function follow(chart) {
     if (following || !chart.group) return;
     following = true;
-    const { min, max } = chart.plot.scales.x;
-    for (const other of groups.get(chart.group) || [])
-      if (other !== chart && other.plot) other.plot.setScale("x", { min, max });
+    const { min, max } = chart.plot.scales.x, group = groups.get(chart.group);
+    group.range = { min, max };
+    for (const other of group.members) if (other !== chart && other.plot) other.plot.setScale("x", { min, max });
     following = false;
   }
 
   function resetGroup(chart) {
-    for (const c of chart.group ? groups.get(chart.group) : [chart]) c.plot.setScale("x", xRange(c));
+    for (const c of chart.group ? groups.get(chart.group).members : [chart]) c.plot && c.plot.setScale("x", xRange(c));
   }
 
   // Shaded x ranges (the diagnose report's flagged windows), under the grid and the lines.
@@ -144,10 +148,10 @@
     return out;
   }
 
-  function lineChart(figure, spec, data) {
+  function lineChart(chart) {
+    const { figure, spec, data } = chart;
     const twoAxes = spec.axes.length > 1;
     const holder = figure.querySelector(".plot-area");
-    const chart = { figure, spec, data, group: spec.group || "", kind: "lines" };
     const axisLabel = (a) => withUnit(a.label, a.unit);
     const opts = {
       width: holder.clientWidth || 900,
@@ -170,8 +174,14 @@
       },
     };
     chart.plot = new uPlot(opts, data, holder);
+    const range = chart.group && groups.get(chart.group).range;
+    if (range) {
+      following = true;  // joining the group's range, not moving it
+      chart.plot.setScale("x", range);
+      following = false;
+    }
     wheelAndPan(chart);
-    return chart;
+    buttons(chart);
   }
 
   function linesCsv(chart) {
@@ -280,32 +290,64 @@
     add("CSV", "save the data of this chart", () => download(fileName(name, ".csv"), csvUrl(chart.csv())));
   }
 
+  // The x columns, each shared by the charts after it up to the next (plot_page.cpp), parsed once.
+  const xScripts = document.querySelectorAll("script.chart-x"), xColumns = [];
+  const xColumn = (k) => xColumns[k] || (xColumns[k] = JSON.parse(xScripts[k].textContent));
+
+  // A time-series chart is parsed and drawn by ensure(), once.
+  function pendingLineChart(figure) {
+    const spec = JSON.parse(figure.querySelector("script.chart-spec").textContent);
+    const chart = { figure, spec, data: null, plot: null, group: spec.group || "", kind: "lines" };
+    chart.ensure = () => {
+      if (chart.plot) return chart;
+      chart.data = [xColumn(Number(figure.dataset.x))].concat(JSON.parse(figure.querySelector("script.chart-data").textContent));
+      lineChart(chart);
+      return chart;
+    };
+    chart.csv = () => linesCsv(chart.ensure());
+    chart.png = () => Promise.resolve(linesPng(chart.ensure()));
+    if (chart.group) {
+      if (!groups.has(chart.group)) groups.set(chart.group, { members: [], range: null });
+      groups.get(chart.group).members.push(chart);
+    }
+    return chart;
+  }
+
+  const near = (figure) => {
+    const r = figure.getBoundingClientRect();
+    return staticPage || (r.bottom > -400 && r.top < window.innerHeight + 400);
+  };
+  const later = "IntersectionObserver" in window
+    ? new IntersectionObserver((entries) => {
+        for (const e of entries)
+          if (e.isIntersecting) {
+            later.unobserve(e.target);
+            e.target.leverChart.ensure();
+          }
+      }, { rootMargin: "400px 0px" })
+    : null;
   for (const figure of document.querySelectorAll("figure.chart")) {
     let chart;
     if (figure.classList.contains("lines")) {
-      const spec = JSON.parse(figure.querySelector("script.chart-spec").textContent);
-      const data = JSON.parse(figure.querySelector("script.chart-data").textContent);
-      chart = lineChart(figure, spec, data);
-      chart.csv = () => linesCsv(chart);
-      chart.png = () => Promise.resolve(linesPng(chart));
-      if (chart.group) {
-        if (!groups.has(chart.group)) groups.set(chart.group, []);
-        groups.get(chart.group).push(chart);
-      }
+      chart = pendingLineChart(figure);
+      figure.leverChart = chart;
+      if (near(figure) || !later) chart.ensure();
+      else later.observe(figure);
     } else {
       chart = svgChart(figure);
+      chart.ensure = () => chart;
       chart.csv = () => svgCsv(chart);
       chart.png = () => svgPng(chart);
+      buttons(chart);
     }
-    buttons(chart);
     charts.push(chart);
   }
-  // Charts that join a group later than the first take its range (they start on their own data).
-  for (const members of groups.values()) if (members.length) follow(members[0]);
+  window.leverEnsureAll = () => charts.forEach((c) => c.ensure());
   window.addEventListener("resize", () => {
     for (const c of charts)
       if (c.plot) c.plot.setSize({ width: c.figure.querySelector(".plot-area").clientWidth, height: c.plot.height });
   });
   window.leverChartsReady = true;
-  window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: every chart drawn
+  window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: the charts in view drawn
+  window.leverScriptStartedAt = scriptStartedAt;
 })();

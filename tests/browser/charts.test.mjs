@@ -33,10 +33,11 @@ after(async () => {
   fs.rmSync(dir, { recursive: true, force: true });
 });
 
-// What the page's charts are: kind, title, series labels, axis labels, x range.
+// What the page's charts are: kind, title, series labels, axis labels, x range. Charts out of
+// view are built as they come near it; these build every one (the late ones join their group's range).
 const describe = (page) =>
   page.evaluate(() =>
-    window.leverCharts.map((c) => ({
+    window.leverCharts.map((c) => c.ensure()).map((c) => ({
       kind: c.kind,
       title: c.spec.title,
       group: c.group || "",
@@ -50,7 +51,9 @@ const describe = (page) =>
 // The plotting rectangle of line chart k, in page pixels.
 const plotBox = (page, k) =>
   page.evaluate((k) => {
-    const r = window.leverCharts[k].plot.over.getBoundingClientRect();
+    const c = window.leverCharts[k].ensure();
+    c.figure.scrollIntoView({ block: "center" });
+    const r = c.plot.over.getBoundingClientRect();
     return { x: r.left, y: r.top, width: r.width, height: r.height };
   }, k);
 
@@ -207,6 +210,9 @@ test("lever plot: a MAT result one panel per unit; --png writes a picture with i
 
 test("diagnose report: every recording's panels zoom together, bands drawn, maps hoverable", async () => {
   const { page, errors } = await open(browser, file("report.html"));
+  // Charts far below the window wait to be built until they come near it.
+  const waiting = await page.evaluate(() => window.leverCharts.filter((c) => c.kind === "lines" && !c.plot).length);
+  assert.ok(waiting > 5, `${waiting} charts not built at first`);
   const charts = await describe(page);
   const lines = charts.filter((c) => c.kind === "lines");
   // trip1 and trip2 are fitted on (a residual per signal), trip3 is held out (measured, before, after).
