@@ -3,6 +3,8 @@
 #  - the Volt on the UDDS, every MGA, MGB, battery and vehicle (body, wheel, axle) signal on a 1 s grid;
 #  - a diagnose report of three 10 Hz recordings the UDDS's length (1369 s, five signals each, the
 #    third held out), written from a hand-made Diagnosis by lever_sample_report (the report's own code).
+#  - the same run with the netlist's [plots] (simulate --plot), and, when LEVER_BASELINE names a lever of
+#    the SVG era (before the charts), that lever's page of the same [plots], as the baseline of this session.
 # Usage: bench/plot_paint.sh [BUILD_DIR]   (default build; needs lever and lever_sample_report built)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,4 +15,11 @@ trap 'rm -rf "$out"' EXIT
 "$build/lever" plot "$out/udds.csv" --netlist models/volt_ev.toml --signals 'mga.*,mgb.*,battery.*,body.*,wheel.*,axle.*' \
   -o "$out/volt_udds.html"
 "$build/lever_sample_report" "$out/report_3x10Hz.html" 3 1369 10
-node bench/plot_paint.mjs --runs 5 "$out/volt_udds.html" "$out/report_3x10Hz.html"
+"$build/lever" simulate models/volt_ev.toml --cycle udds --interval 1 -o "$out/p.csv" --plot "$out/volt_plots.html" >/dev/null
+pages=("$out/volt_udds.html" "$out/report_3x10Hz.html" "$out/volt_plots.html")
+if [[ -n "${LEVER_BASELINE:-}" ]]; then
+  "$LEVER_BASELINE" simulate models/volt_ev.toml --cycle udds --interval 1 -o "$out/b.csv" --plot "$out/volt_plots_baseline.html" >/dev/null
+  pages+=("$out/volt_plots_baseline.html")
+fi
+uptime
+node bench/plot_paint.mjs --runs 5 "${pages[@]}"

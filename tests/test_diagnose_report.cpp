@@ -13,6 +13,7 @@
 #include <string>
 
 #include "apps/lever/diagnose_report.hpp"
+#include "support/chart_page.hpp"
 
 namespace lever {
 namespace {
@@ -87,22 +88,11 @@ Diagnosis small_diagnosis() {
   return d;
 }
 
-// The report without the text of its <script> elements (uPlot, the page's script, the chart data).
-std::string markup_of(std::string html) {
-  for (std::size_t at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) {
-    const std::size_t open_end = html.find('>', at) + 1;
-    html.erase(open_end, html.find("</script>", open_end) - open_end);
-  }
-  return html;
-}
+std::string markup_of(const std::string& html) { return test::without_script_text(html); }
 
-// The text of each chart's <script class="chart-KIND"> (spec or data), in page order.
+// The text of each chart's <script class="chart-KIND"> (spec, data or x), in page order.
 std::vector<std::string> chart_json(const std::string& html, const std::string& kind) {
-  std::vector<std::string> out;
-  const std::string start = "class=\"chart-" + kind + "\">";
-  for (std::size_t at = html.find(start); at != std::string::npos; at = html.find(start, at + 1))
-    out.push_back(html.substr(at + start.size(), html.find("</script>", at) - at - start.size()));
-  return out;
+  return test::script_texts(html, "chart-" + kind);
 }
 
 TEST(DiagnoseReport, IsSelfContained) {

@@ -18,14 +18,14 @@ export async function launch() {
 
 // Opens file `file` in a new page; `errors` collects console errors and uncaught exceptions, and
 // any request leaving the file (the page must need nothing from outside).
-export async function open(browser, file, viewport = { width: 1100, height: 900 }) {
+export async function open(browser, file, viewport = { width: 1100, height: 900 }, charts = true) {
   const page = await browser.newPage({ viewport });
   const errors = [];
   page.on("console", (m) => m.type() === "error" && errors.push("console: " + m.text()));
   page.on("pageerror", (e) => errors.push("exception: " + e.message));
   page.on("request", (r) => !r.url().startsWith("file:") && !r.url().startsWith("data:") && !r.url().startsWith("blob:") && errors.push("request: " + r.url()));
   await page.goto("file://" + path.resolve(file));
-  await page.waitForFunction(() => window.leverChartsReady === true);
+  if (charts) await page.waitForFunction(() => window.leverChartsReady === true);  // not on a page of the SVG era
   return { page, errors };
 }
 
