@@ -14,6 +14,9 @@ std::string script_safe(std::string_view code) {
   return out;
 }
 
+// Right after each figure: the page script takes the element before it.
+constexpr const char* kAdd = "<script>leverPage.add()</script>\n";
+
 const char* kind_of(const Figure& figure) {
   if (std::holds_alternative<MapFigure>(figure)) return "map";
   if (std::holds_alternative<HeatFigure>(figure)) return "heat";
@@ -52,6 +55,9 @@ ChartPage::ChartPage(const std::string& title, const PageLook& look) {
   raw(std::string(uplot_css()) + "\n" + std::string(page_css()) + "\n" + look.extra_css + "\n");
   if (look.still) raw(":root{--static-height:" + px(look.figure_px) + "px}\n");
   close();
+  // Before the figures, so each is drawn as soon as it is read (plot_page.js, leverPage.add).
+  raw("<script>" + script_safe(uplot_js()) + "</script>\n");
+  raw("<script>" + script_safe(page_js()) + "</script>\n");
   close();
   open("body", look.still ? Attributes{{"class", "static"}} : Attributes{});
 }
@@ -73,16 +79,17 @@ void ChartPage::figure(const LineFigure& f) {
        "Drag across to zoom, wheel to zoom about the cursor, shift-drag to pan, double-click to reset; "
        "click a legend entry to hide or show its series.");
   close();
+  raw(kAdd);
 }
 
 void ChartPage::figure(const Figure& figure) {
-  if (const auto* lines = std::get_if<LineFigure>(&figure)) ChartPage::figure(*lines);
-  else svg_chart(*this, figure);
+  if (const auto* lines = std::get_if<LineFigure>(&figure)) return ChartPage::figure(*lines);
+  svg_chart(*this, figure);
+  raw(kAdd);
 }
 
 const std::string& ChartPage::finish() {
-  raw("<script>" + script_safe(uplot_js()) + "</script>\n");
-  raw("<script>" + script_safe(page_js()) + "</script>\n");
+  raw("<script>leverPage.done()</script>\n");
   close();
   close();
   return str();

@@ -19,7 +19,7 @@ struct PageLook {
 };
 
 // A page being written: markup through the SvgWriter it is, figures through figure(). Opens with
-// <!DOCTYPE html>, <html>, <head> (title, styles) and <body>.
+// <!DOCTYPE html>, <html>, <head> (title, styles, uPlot and the page's script) and <body>.
 class ChartPage : public SvgWriter {
  public:
   explicit ChartPage(const std::string& title, const PageLook& look = {});
@@ -29,7 +29,7 @@ class ChartPage : public SvgWriter {
   void figure(const Figure& figure);
   void figure(const LineFigure& figure);
 
-  // The scripts (uPlot, then the page's), </body></html>, and the page's text.
+  // The page script's last call, </body></html>, and the page's text.
   const std::string& finish();
 
  private:

@@ -17,7 +17,7 @@
   window.leverCharts = charts;
   const groups = new Map();  // group key -> {members: charts sharing a time range, range: {min, max} or null}
   const colours = ["#1c5fa8", "#d4511e", "#2b8a3e", "#8e3ba8", "#b8860b", "#0f7c8c", "#c2185b", "#5d6d7e"];
-  const staticPage = document.body.classList.contains("static");
+  const isStatic = () => document.body.classList.contains("static");
 
   function number(v) {
     if (v == null || !isFinite(v)) return "\u2014";
@@ -275,7 +275,7 @@
 
   function buttons(chart) {
     const bar = chart.figure.querySelector(".tools");
-    if (!bar || staticPage) return;
+    if (!bar || isStatic()) return;
     const add = (label, title, action) => {
       const b = document.createElement("button");
       b.type = "button";
@@ -291,8 +291,8 @@
   }
 
   // The x columns, each shared by the charts after it up to the next (plot_page.cpp), parsed once.
-  const xScripts = document.querySelectorAll("script.chart-x"), xColumns = [];
-  const xColumn = (k) => xColumns[k] || (xColumns[k] = JSON.parse(xScripts[k].textContent));
+  const xColumns = [];
+  const xColumn = (k) => xColumns[k] || (xColumns[k] = JSON.parse(document.querySelectorAll("script.chart-x")[k].textContent));
 
   // A time-series chart is parsed and drawn by ensure(), once.
   function pendingLineChart(figure) {
@@ -315,7 +315,7 @@
 
   const near = (figure) => {
     const r = figure.getBoundingClientRect();
-    return staticPage || (r.bottom > -400 && r.top < window.innerHeight + 400);
+    return isStatic() || (r.bottom > -400 && r.top < window.innerHeight + 400);
   };
   const later = "IntersectionObserver" in window
     ? new IntersectionObserver((entries) => {
@@ -326,7 +326,9 @@
           }
       }, { rootMargin: "400px 0px" })
     : null;
-  for (const figure of document.querySelectorAll("figure.chart")) {
+  // Each figure as the parser reaches it (the page calls leverPage.add() right after it), so the
+  // first charts are drawn while the rest of a long page still loads.
+  function add(figure) {
     let chart;
     if (figure.classList.contains("lines")) {
       chart = pendingLineChart(figure);
@@ -341,13 +343,19 @@
       buttons(chart);
     }
     charts.push(chart);
+    if (charts.length === 1) window.leverFirstChartAt = performance.now();  // bench/plot_paint.mjs
   }
+
+  function done() {
+    window.addEventListener("resize", () => {
+      for (const c of charts)
+        if (c.plot) c.plot.setSize({ width: c.figure.querySelector(".plot-area").clientWidth, height: c.plot.height });
+    });
+    window.leverChartsReady = true;
+    window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: the charts in view drawn
+    window.leverScriptStartedAt = scriptStartedAt;
+  }
+
   window.leverEnsureAll = () => charts.forEach((c) => c.ensure());
-  window.addEventListener("resize", () => {
-    for (const c of charts)
-      if (c.plot) c.plot.setSize({ width: c.figure.querySelector(".plot-area").clientWidth, height: c.plot.height });
-  });
-  window.leverChartsReady = true;
-  window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: the charts in view drawn
-  window.leverScriptStartedAt = scriptStartedAt;
+  window.leverPage = { add: () => add(document.currentScript.previousElementSibling), done };
 })();
