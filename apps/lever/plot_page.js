@@ -12,7 +12,6 @@
 // report opens as fast as its first screen.
 (function () {
   "use strict";
-  const scriptStartedAt = performance.now();
   const charts = [];  // {figure, spec, data, plot, group}
   window.leverCharts = charts;
   const groups = new Map();  // group key -> {members: charts sharing a time range, range: {min, max} or null}
@@ -353,7 +352,6 @@
     });
     window.leverChartsReady = true;
     window.leverChartsReadyAt = performance.now();  // bench/plot_paint.mjs: the charts in view drawn
-    window.leverScriptStartedAt = scriptStartedAt;
   }
 
   window.leverEnsureAll = () => charts.forEach((c) => c.ensure());
