@@ -8,8 +8,8 @@
 // read-out of the cursor's coordinates and of the cell under it. Every figure saves as PNG and as
 // the CSV of its data. uPlot draws paths with at most a few points per pixel column, so a series
 // of 10^5 samples costs what its width does; the data themselves stay whole (hover, CSV). A chart
-// is built when it comes near the window (those in view before the first paint), so a long
-// report opens as fast as its first screen.
+// is built as the parser reaches it when it is near the window, else when scrolled near, so a
+// long report opens as fast as its first screen.
 (function () {
   "use strict";
   const charts = [];  // {figure, spec, data, plot, group}
