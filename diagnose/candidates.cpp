@@ -133,6 +133,9 @@ void add_motor_drag(const Model& model, const std::string& motor, std::vector<Ca
   // An unmodelled drag on a motor shaft: up to a few N*m, a few hundred W to a kW at speed, as
   // Coulomb drag or a viscous or windage term reaching that at 400-600 rad/s.
   set_priors(c, {2.0, 0.005, 1e-5});
+  // Every fit keeps the constant term: a drag is Coulomb-like first (bearings, seals), and left to
+  // the subset's BIC it was dropped, c1 taking its place 57-143 % too high.
+  c.first_required = true;
   c.immaterial = [](const std::vector<double>&, const EffectSize& s) { return energy_share_check(s); };
   (void)model;
   out.push_back(std::move(c));

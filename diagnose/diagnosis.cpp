@@ -5,21 +5,27 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <random>
 
 #include "core/error.hpp"
+#include "diagnose/box_least_squares.hpp"
 #include "diagnose/candidates.hpp"
 #include "diagnose/channel_weights.hpp"
 #include "diagnose/declared_tolerance.hpp"
 #include "diagnose/diagnosis_figures.hpp"
 #include "diagnose/effect_fit.hpp"
+#include "diagnose/energy_check.hpp"
 #include "diagnose/evidence.hpp"
 #include "diagnose/gates.hpp"
 #include "diagnose/joint_candidate.hpp"
 #include "diagnose/mismatch_component.hpp"
 #include "diagnose/recording_set.hpp"
 #include "diagnose/signal_error.hpp"
+#include "diagnose/start_columns.hpp"
 #include "diagnose/switching_thresholds.hpp"
+#include "diagnose/verdict_words.hpp"
 
 namespace lever::diagnose {
 namespace {
@@ -67,7 +73,7 @@ std::map<std::string, double> effect_energy(const EffectEdit& own, const std::ve
           break;
         }
     if (!drawn && r < without.size()) drawn = simulated_battery_energy(run) - simulated_battery_energy(without[r]);
-    out[std::filesystem::path(run.path).filename().string()] = drawn.value_or(NAN);
+    out[run.path] = drawn.value_or(NAN);  // by path as given: two trip.csv in two folders stay two
   }
   return out;
 }
@@ -128,7 +134,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   });
   if (!earlier.empty() && !any_flagged) {
     d.verdict.effect = "none";
-    d.verdict.explanation = verdict_without_effect(false, {});
+    d.verdict.explanation = "With the effects found inserted, no stretch of any fitting recording is flagged any more "
+                            "(each recording's energy before and after is listed with them).";
     return d;
   }
   const bool split = std::any_of(base_runs.begin(), base_runs.end(),
@@ -176,6 +183,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     CandidateResult result = {};
     std::vector<SimulatedRecording> hold_runs = {};
     bool in_sample = false;  // passed the in-sample gates
+    const Candidate* source = nullptr;  // its entry of `library`
   };
   // Sensitivities of every candidate at the model as written (thermostatic ones at their thresholds).
   struct Prepared {
@@ -194,13 +202,25 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     }
     prepared.push_back({&c, start, sensitivities(setup, c, start)});
   }
+  // Each recording's inferred start, free in every fit and on the held-out recordings alike.
+  const std::vector<std::vector<double>> fit_starts = start_columns(fitting, inserted, baseline, sigma);
+  const std::vector<std::vector<double>> hold_starts =
+      holdout.empty() ? std::vector<std::vector<double>>{} : start_columns(holdout, inserted, hold_baseline, sigma);
   // The model's own parameters within their tolerance: what every candidate is judged against.
-  auto calibration_without = [&](const Candidate* own) {
+  // `owners` (when given) receives each column's candidate (null for a start).
+  auto calibration_without = [&](const Candidate* own, std::vector<const Candidate*>* owners = nullptr) {
     Calibration cal;
+    for (const std::vector<double>& column : fit_starts) {
+      cal.columns.push_back(&column);
+      cal.lo.push_back(-kStartRange / kStartStep), cal.hi.push_back(kStartRange / kStartStep);
+      cal.fitted.push_back(true);
+      if (owners) owners->push_back(nullptr);
+    }
     for (const Prepared& p : prepared)
       for (std::size_t j = 0; j < p.candidate->parameters.size(); ++j) {
         const FreeParameter& f = p.candidate->parameters[j];
         if (!f.calibrates || p.candidate == own || p.columns[j].empty()) continue;
+        if (owners) owners->push_back(p.candidate);
         // a declared tolerance (a level the model does not know) is free in every fit as well
         const double tolerance = f.tolerance > 0 ? f.tolerance : kParameterTolerance * std::abs(f.none);
         cal.columns.push_back(&p.columns[j]);
@@ -212,6 +232,25 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   };
   Residuals calibrated_baseline = baseline;
   calibrated_baseline.r = calibration_without(nullptr).calibrated(baseline.r);
+  // A model parameter the calibration pins at the edge of its tolerance is needed farther off than
+  // the model is trusted to be: a finding (road_load_error, mass_error, ...), not a free
+  // correction. Its candidate is judged against the model calibrated without it; immaterial
+  // within the tolerance, it is named only for a change beyond it. (Judged with itself free
+  // within 5 %, a 3.5 % road-load change left nothing to pass the gate.)
+  std::vector<const Candidate*> pinned;
+  {
+    std::vector<const Candidate*> owners;
+    const Calibration all = calibration_without(nullptr, &owners);
+    const BoxSolution at = box_least_squares(baseline.r, all.columns, all.lo, all.hi);
+    for (std::size_t k = 0; k < owners.size() && k < at.x.size(); ++k)
+      if (owners[k] && (at.x[k] >= all.hi[k] * (1 - 1e-6) || at.x[k] <= all.lo[k] * (1 - 1e-6))) pinned.push_back(owners[k]);
+  }
+  auto reference_of = [&](const Candidate* source) {
+    if (std::find(pinned.begin(), pinned.end(), source) == pinned.end()) return calibrated_baseline;
+    Residuals r = baseline;
+    r.r = calibration_without(source).calibrated(baseline.r);
+    return r;
+  };
   // What the model does not know (a declared tolerance) it knows no better on the held-out
   // recordings: the same columns there, free before and after (analytic for an offset, one
   // evaluation of the held-out set else).
@@ -241,6 +280,8 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     }
   auto held_out_calibrated = [&](const Residuals& r, const Candidate* own) {
     Calibration cal;
+    for (const std::vector<double>& column : hold_starts)
+      cal.columns.push_back(&column), cal.lo.push_back(-kStartRange / kStartStep), cal.hi.push_back(kStartRange / kStartStep);
     for (const HeldOutColumn& h : held_out_columns)
       if (h.candidate != own) cal.columns.push_back(&h.column), cal.lo.push_back(h.lo), cal.hi.push_back(h.hi);
     Residuals out = r;
@@ -261,7 +302,12 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     int k = 0;
     for (bool a : s.fit.active) k += a;
     r.delta_bic = delta_bic(baseline, s.fit.residuals, k, moved_evidence);
+    // Ranked (and shown) against the model calibrated with every parameter within its tolerance;
+    // a parameter pinned there passes the evidence gate against the model calibrated without it.
+    // Ranked so too, a road load at its edge took a concealed constant load's place (F0 272 N).
+    const Residuals reference = reference_of(s.source);
     r.delta_bic_calibrated = delta_bic(calibrated_baseline, s.fit.calibrated, k, moved_evidence);
+    const double gate_bic = delta_bic(reference, s.fit.calibrated, k, moved_evidence);
     for (std::size_t j = 0; j < c.parameters.size(); ++j)
       if (c.parameters[j].prior > 0 && s.fit.active[j])
         r.prior_penalty += std::pow((s.fit.values[j] - c.parameters[j].none) / c.parameters[j].prior, 2);
@@ -273,8 +319,10 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
         const double e = recording_energy[k];
         size.recording_share_pct.push_back(e != 0.0 ? 100.0 * (simulated_battery_energy(s.fit.runs[k]) - e) / std::abs(e) : 0.0);
       }
-    const InSampleVerdict in = judge_in_sample(c, s.fit, calibrated_baseline, size, r.delta_bic_calibrated, static_cast<int>(base_runs.size()));
+    const InSampleVerdict in = judge_in_sample(c, s.fit, reference, size, gate_bic, static_cast<int>(base_runs.size()));
     r.reason = in.reason;
+    if (std::find(pinned.begin(), pinned.end(), s.source) != pinned.end())
+      r.reason += " (its parameter sits at the edge of the model's tolerance: judged as a finding, against the model calibrated without it)";
     s.in_sample = in.passed;
   };
   // ranked as fitted: against the calibrated model
@@ -282,8 +330,9 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   std::vector<Scored> scored;
   for (const Prepared& p : prepared) {
     const Candidate& c = *p.candidate;
-    Scored s{c, fit_effect(setup, c, p.columns, p.start, calibration_without(&c), calibrated_baseline,
+    Scored s{c, fit_effect(setup, c, p.columns, p.start, calibration_without(&c), reference_of(&c),
                            kGateSettings.screen_fraction, kGateSettings.max_iterations)};
+    s.source = &c;
     judge(s);
     scored.push_back(std::move(s));
   }
@@ -293,7 +342,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   for (Scored& s : scored)
     if (s.in_sample && (!front || score(s) < score(*front))) front = &s;
   if (front) {
-    front->fit = restart_fit(setup, front->candidate, front->fit, calibration_without(&front->candidate), request.seed,
+    front->fit = restart_fit(setup, front->candidate, front->fit, calibration_without(front->source), request.seed,
                              kGateSettings.max_iterations);
     judge(*front);
   }
@@ -331,9 +380,14 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     // residual: calibrated, a held-out log the model fits to its noise leaves the solver's scatter
     // as a share of almost nothing (a generated summer log: +1.6 % for a heater that is off).
     const bool inactive = std::abs(inactive_share) < kGateSettings.inactive_energy_pct;
-    r.holdout_gain_pct = inactive ? held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, split)
+    // In the first round the gain is the effect's own: over the channels it moves (a current
+    // offset fitted to 0.5 % of its size lowered the held-out residual over every channel by 3-7 %,
+    // the slow voltage and SOC diluting what the current showed). Later rounds keep every channel
+    // of a model simulated whole: there the rule let a round invent one more effect.
+    const bool own_channels = split || earlier.empty();
+    r.holdout_gain_pct = inactive ? held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, own_channels)
                                   : held_out_gain_pct(baseline, s.fit.residuals, held_out_calibrated(hold_baseline, &c),
-                                                      held_out_calibrated(after, &c), split);
+                                                      held_out_calibrated(after, &c), own_channels);
     r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, inactive_share, &r.passed);
   }
   std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) {
@@ -365,9 +419,20 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
   for (const SimulatedRecording& run : hold_runs) d.traces.push_back(traces_of(run, true, {}));
 
   const bool flagged = mismatch_after_calibration(base_runs, calibrated_baseline, sigma);
+  // The energy each recording leaves once the model's own parameters are calibrated, against its noise.
+  const std::vector<EnergyCheck> fit_checks = energy_checks(base_runs, baseline, calibrated_baseline, sigma);
+  const std::vector<EnergyCheck> hold_checks =
+      energy_checks(hold_runs, hold_baseline, held_out_calibrated(hold_baseline, nullptr), sigma);
+  for (std::size_t r = 0; r < base_runs.size(); ++r)
+    d.recordings.push_back({false, replay_of(base_runs[r], fitting.inferred_starts()[r]), {}, {}, fit_checks[r].allowed_pct});
+  for (std::size_t r = 0; r < hold_runs.size(); ++r)
+    d.recordings.push_back({true, replay_of(hold_runs[r], holdout.inferred_starts()[r]), {}, {}, hold_checks[r].allowed_pct});
+  std::vector<EnergyCheck> all_checks = fit_checks;
+  all_checks.insert(all_checks.end(), hold_checks.begin(), hold_checks.end());
+  const std::string energy_off = energy_beyond_noise(all_checks);
   if (scored.empty() || !scored.front().result.passed) {
-    d.verdict.effect = flagged ? "unexplained" : "none";
-    d.verdict.explanation = verdict_without_effect(flagged, d.candidates);
+    d.verdict.effect = flagged || !energy_off.empty() ? "unexplained" : "none";
+    d.verdict.explanation = verdict_without_effect(flagged, d.candidates, energy_off);
     d.holdout_after = d.holdout_before;
   } else {
     const Scored& w = scored.front();
@@ -403,6 +468,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     const double offset = w.candidate.edit ? 0.0 : w.fit.values[0];
     d.holdout_after = figures(w.hold_runs.empty() ? hold_runs : w.hold_runs, w.result.channel, offset);
     d.verdict.explanation = verdict_explanation(w.candidate, w.result, d.holdout_before, d.holdout_after, inserted);
+    d.verdict.why = why_it_won(d.candidates);
     for (std::size_t r = 0; r < base_runs.size(); ++r) set_after(d.traces[r], w.fit.runs[r], w.result.channel, offset);
     for (std::size_t r = 0; r < w.hold_runs.size(); ++r)
       set_after(d.traces[base_runs.size() + r], w.hold_runs[r], w.result.channel, offset);
@@ -435,6 +501,33 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     d.found.push_back(std::move(f));
   }
   return d;
+}
+
+// Every recording replayed on the revised netlist as DIR/model_revised.toml will hold it (the
+// same variant text, its base named by its absolute path), exactly as `lever simulate
+// model_revised.toml --replay` drives it: the after figure is the replay's, by construction.
+void replay_revised(const DiagnoseRequest& request, Diagnosis& d) {
+  namespace fs = std::filesystem;
+  std::random_device entropy;
+  const fs::path variant = fs::temp_directory_path() / ("lever_revised_" + std::to_string(entropy()) + ".toml");
+  {
+    std::ofstream out(variant);
+    out << effect_variant_text(d.revised_edit, fs::absolute(request.model).string(), {"replayed by lever diagnose"});
+  }
+  try {
+    for (RecordingFigures& r : d.recordings) r.after = replay_recording(variant.string(), r.before.recording, request.map);
+  } catch (...) {
+    fs::remove(variant);
+    throw;
+  }
+  fs::remove(variant);
+  for (RecordingFigures& r : d.recordings) {
+    double sum = 0.0;
+    bool any = false;
+    for (const FoundEffect& f : d.found)
+      if (auto e = f.energy_J.find(r.before.recording); e != f.energy_J.end() && std::isfinite(e->second)) sum += e->second, any = true;
+    if (any) r.effect_energy_J = sum;
+  }
 }
 
 }  // namespace
@@ -474,6 +567,7 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
     for (std::size_t r = 0; r < d.traces.size() && r < next.traces.size(); ++r) d.traces[r].after = next.traces[r].after;
   }
   if (!d.found.empty()) d.verdict.parameters = d.found.front().verdict.parameters;  // as refitted
+  if (!d.found.empty()) replay_revised(request, d);
   for (const RecordingSet* set : {&fitting, &holdout})
     for (std::size_t k = 0; k < set->recordings().size(); ++k) d.defects.emplace_back(set->recordings()[k].file, set->defects(k));
   d.evaluations = fitting.evaluations() + holdout.evaluations();

@@ -12,6 +12,7 @@
 #include "diagnose/effect_edit.hpp"
 #include "diagnose/mismatch_region.hpp"
 #include "diagnose/recording_defects.hpp"
+#include "diagnose/replay.hpp"
 
 namespace lever::diagnose {
 
@@ -74,6 +75,7 @@ struct Verdict {
   std::vector<FittedParameter> parameters;
   std::vector<std::string> indistinguishable;  // "effect@component" the data fit as well (a set, not a guess)
   std::string explanation;                     // plain words
+  std::string why;                             // why it won over the runners-up, plain words ("" for none)
 };
 
 // One effect found, in the order found: each later one was fitted with the earlier ones in the model.
@@ -83,6 +85,18 @@ struct FoundEffect {
   HoldoutFigures holdout_before, holdout_after;  // held out, without and with it (earlier effects in both)
   std::map<std::string, double> energy_J;        // per recording file name: what it draws or dissipates [J]
   std::string where;                             // plain words
+};
+
+// One recording as diagnose drove it, before and after: fitting ones are in-sample.
+struct RecordingFigures {
+  bool held_out = false;
+  Replay before;                 // the model as written, as the first round simulated it
+  std::optional<Replay> after;   // the revised netlist replayed (replay.hpp): what `lever simulate
+                                 // model_revised.toml --replay` gives; empty when no effect is named
+  std::optional<double> effect_energy_J;  // what the named effects draw or dissipate over it
+  // The energy error noise and the declared tolerances allow it, % (noise_energy_pct): beyond
+  // it the model does not explain the recording.
+  double allowed_energy_pct = 0.0;
 };
 
 struct Diagnosis {
@@ -97,6 +111,7 @@ struct Diagnosis {
   std::vector<CandidateResult> remaining_candidates;  // and its candidates, best first
   HoldoutFigures holdout_before, holdout_after;  // the model as written; with every found effect
   std::vector<RecordingTraces> traces;   // fitting recordings, then held-out ones
+  std::vector<RecordingFigures> recordings;  // fitting recordings, then held-out ones
   // What the found effects add to the netlist (DIR/model_revised.toml renders it with
   // effect_variant_text); empty for none, unexplained and a sensor offset (the model was right).
   EffectEdit revised_edit;

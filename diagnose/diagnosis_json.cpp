@@ -11,7 +11,8 @@
 namespace lever::diagnose {
 namespace {
 
-std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+// A recording's key: its path as given, so that a/trip.csv and b/trip.csv stay two.
+std::string file_name(const std::string& path) { return path; }
 
 template <class T, class F>
 std::string json_list(const std::vector<T>& items, F&& item, const std::string& separator = ", ") {
@@ -117,7 +118,8 @@ std::string verdict_json(const Verdict& v) {
   return "{\"effect\": " + json_string(v.effect) + ", \"component\": " + json_string(v.component) +
          (v.channel.empty() ? std::string() : ", \"channel\": " + json_string(v.channel)) +
          ", \"parameters\": " + parameters_json(v.parameters) + ", \"indistinguishable\": " +
-         json_list(v.indistinguishable, json_string) + ", \"explanation\": " + json_string(v.explanation) + "}";
+         json_list(v.indistinguishable, json_string) + ", \"explanation\": " + json_string(v.explanation) +
+         (v.why.empty() ? std::string() : ", \"why\": " + json_string(v.why)) + "}";
 }
 
 std::string energy_json(const std::map<std::string, double>& energy) {
@@ -142,6 +144,34 @@ std::string defect_json(const RecordingDefect& x) {
          ", \"samples\": " + std::to_string(x.samples) + ", \"detail\": " + json_string(x.detail) + "}";
 }
 
+std::string optional_json(const std::optional<double>& v) { return v ? json_number(*v) : std::string("null"); }
+
+// How a recording was driven and started, and its energies (replay.hpp).
+std::string replay_json(const Replay& r) {
+  std::string inferred = "{";
+  for (std::size_t k = 0; k < r.inferred.size(); ++k)
+    inferred += (k ? ", " : "") + json_string(r.inferred[k].instance + "." + r.inferred[k].parameter) + ": " +
+                json_number(r.inferred[k].value);
+  return "{\"driven\": " + json_list(r.driven, json_string) + ", \"context\": " + json_list(r.context, json_string) +
+         ", \"recorded_shafts\": " + json_list(r.recorded_shafts, json_string) + ", \"started\": " +
+         json_list(r.started, json_string) + ", \"inferred_starts\": " + inferred + "}, \"recorded_energy_J\": " +
+         optional_json(r.recorded_energy_J) + ", \"simulated_energy_J\": " + optional_json(r.simulated_energy_J) +
+         ", \"energy_error_pct\": " + optional_json(r.energy_error_pct) + "}";
+}
+
+std::string recordings_json(const std::vector<RecordingFigures>& recordings) {
+  std::string out = "{";
+  for (std::size_t k = 0; k < recordings.size(); ++k) {
+    const RecordingFigures& r = recordings[k];
+    out += (k ? ",\n    " : "\n    ") + json_string(r.before.recording) + ": {\"full_path\": " + json_string(r.before.full_path) +
+           ", \"role\": " + json_string(r.held_out ? "held out" : "fitted (in-sample)") +
+           ", \"allowed_energy_error_pct\": " + json_number(r.allowed_energy_pct) +
+           ", \"effect_energy_J\": " + optional_json(r.effect_energy_J) + ",\n      \"before\": " + replay_json(r.before) +
+           ",\n      \"after\": " + (r.after ? replay_json(*r.after) : std::string("null")) + "}";
+  }
+  return out + (recordings.empty() ? "}" : "\n  }");
+}
+
 }  // namespace
 
 std::string diagnosis_json(const Diagnosis& d, const std::string& revised_model_path) {
@@ -152,6 +182,7 @@ std::string diagnosis_json(const Diagnosis& d, const std::string& revised_model_
   for (std::size_t k = 0; k < d.defects.size(); ++k)
     out += (k ? ", " : "") + json_string(file_name(d.defects[k].first)) + ": " + json_list(d.defects[k].second, defect_json);
   out += "}";
+  out += ",\n  \"recordings\": " + recordings_json(d.recordings);
   out += ",\n  \"candidates\": " + json_list(d.candidates, candidate_json, ",\n    ");
   out += ",\n  \"verdict\": " + verdict_json(d.verdict);
   out += ",\n  \"verdicts\": " + json_list(d.found, found_json, ",\n    ");

@@ -281,17 +281,16 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
     for (double x : column) sum += x * x;
     return sum > 1e-9 * setup.baseline.rss();
   };
-  // the caps (any that binds somewhere: the usual fit), and in a later round the earlier
-  // effects' parameters that move the residual, from their fitted values (their `none`)
+  // the caps that bind nowhere, probed; the parameters that move the residual take their linear
+  // step at each probe: a cap that binds already (a torque cap the model reaches), and in a later
+  // round the earlier effects' parameters, from their fitted values (their `none`). A binding
+  // torque cap once sent the whole fit to the usual linear step, where the power cap beside it,
+  // with no sensitivity, never moved: a concealed 20 kW power cap came back `unexplained`.
   std::vector<int> caps, others;
   for (std::size_t j = 0; j < candidate.parameters.size(); ++j) {
     const bool live = !columns[j].empty() && moves(columns[j]);
-    if (candidate.parameters[j].cap) {
-      if (live) return std::nullopt;
-      caps.push_back(static_cast<int>(j));
-    } else if (live) {
-      others.push_back(static_cast<int>(j));
-    }
+    if (candidate.parameters[j].cap && !live) caps.push_back(static_cast<int>(j));
+    else if (live) others.push_back(static_cast<int>(j));
   }
   if (caps.empty()) return std::nullopt;
   const Box box = box_of(candidate);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "diagnose/verdict_words.hpp"
+
 namespace lever::diagnose {
 namespace {
 
@@ -58,15 +60,16 @@ std::string judge_held_out(double gain_pct, std::optional<double> energy_before,
   *passed = false;
   if (std::abs(inactive_share_pct) < kGateSettings.inactive_energy_pct) {
     if (gain_pct < -kGateSettings.inactive_slack_pct)
-      return format("held out: inactive there (%.2f %% of their energy), yet the residual grows by %.1f %%",
-                    inactive_share_pct, -gain_pct);
+      return format("held out: inactive there (%.2f %% of their energy), yet the residual ", inactive_share_pct) +
+             residual_change_words(gain_pct);
     *passed = true;
     return format("passed the in-sample gates; inactive on the held-out recordings (%.2f %% of their energy), which "
                   "neither confirm nor contradict it",
                   inactive_share_pct);
   }
   if (gain_pct < kGateSettings.holdout_gain_pct)
-    return format("held out: the residual falls by %.1f %%, under %.0f %%", gain_pct, kGateSettings.holdout_gain_pct);
+    return "held out: the residual " + residual_change_words(gain_pct) +
+           format(", where it must fall by %.0f %%", kGateSettings.holdout_gain_pct);
   if (energy_before && energy_after &&
       std::abs(*energy_after) > std::abs(*energy_before) + kGateSettings.energy_slack_pct)
     return format("held out: the battery-energy error grows from %.2f %% to %.2f %%", *energy_before, *energy_after);
@@ -74,15 +77,21 @@ std::string judge_held_out(double gain_pct, std::optional<double> energy_before,
   return format("passed all gates; held-out residual %.1f %% lower", gain_pct);
 }
 
-std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates) {
-  if (!mismatch_flagged)
-    return "The model explains the recordings within their noise: no stretch is flagged and no candidate effect passes the gates.";
+std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates,
+                                   const std::string& energy_off) {
+  if (!mismatch_flagged && energy_off.empty())
+    return "The model explains the recordings within their noise: no stretch is flagged, every recording's battery energy is "
+           "within what its noise and the declared tolerances allow, and no candidate effect passes the gates.";
   std::string best;
   if (!candidates.empty())
     best = " The closest candidate, " + candidates.front().effect + " (" + candidates.front().component +
            "), failed: " + candidates.front().reason + ".";
+  const std::string energy = energy_off.empty() ? "" : " " + energy_off + ".";
+  if (!mismatch_flagged)
+    return "No stretch is flagged, but the model does not explain the recordings' energy:" + energy +
+           " Nothing in the library explains it well enough to pass the gates." + best;
   return "The recordings disagree with the model where the mismatch section says, but no candidate effect of the library "
-         "explains it well enough to pass the gates." + best;
+         "explains it well enough to pass the gates." + energy + best;
 }
 
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,
@@ -97,13 +106,8 @@ std::string verdict_explanation(const Candidate& candidate, const CandidateResul
     text = "The model has " + candidate.where + " wrong (" + result.effect + "):";
   else
     text = "The model left out " + result.effect + " " + candidate.where + ":";
-  for (const FittedParameter& p : result.parameters) {
-    if (!p.fitted) continue;
-    char line[160];
-    std::snprintf(line, sizeof line, " %s = %.4g +- %.2g%s%s,", p.name.c_str(), p.value, p.sigma, p.unit.empty() ? "" : " ",
-                  p.unit.c_str());
-    text += line;
-  }
+  for (const FittedParameter& p : result.parameters)
+    if (p.fitted) text += " " + parameter_words(p) + ",";
   text.back() = '.';
   if (before.nrmse.empty()) return text + " No held-out recording confirms it.";
   if (before.energy_error_pct && after.energy_error_pct)
@@ -111,7 +115,7 @@ std::string verdict_explanation(const Candidate& candidate, const CandidateResul
                    *after.energy_error_pct);
   else
     text += " On the held-out recordings";
-  text += format(" and their weighted residual falls by %.1f %%.", result.holdout_gain_pct);
+  text += " and their weighted residual " + residual_change_words(result.holdout_gain_pct) + ".";
   return text;
 }
 

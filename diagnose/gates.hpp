@@ -45,7 +45,9 @@ InSampleVerdict judge_in_sample(const Candidate& candidate, const EffectFit& fit
 std::string judge_held_out(double gain_pct, std::optional<double> energy_before, std::optional<double> energy_after,
                            double inactive_share_pct, bool* passed);
 
-std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates);
+// `energy_off`: energy_beyond_noise (energy_check.hpp), "" when every recording's energy passes.
+std::string verdict_without_effect(bool mismatch_flagged, const std::vector<CandidateResult>& candidates,
+                                   const std::string& energy_off = "");
 // `inserted`: the effects found in earlier rounds, whose edit a refitting candidate's includes;
 // whether the effect changes the model's parameters or adds what it left out is its own part's.
 std::string verdict_explanation(const Candidate& candidate, const CandidateResult& result, const HoldoutFigures& before,

@@ -52,16 +52,17 @@ RecordingSet::RecordingSet(std::string model_path, const std::vector<std::string
   }
 }
 
-std::vector<SimulatedRecording> RecordingSet::simulate(const EffectEdit& edit) const {
+std::vector<SimulatedRecording> RecordingSet::simulate(const EffectEdit& edit, double start_shift) const {
   // The recordings are independent simulations: one thread each (the hardware's cores permitting).
   std::vector<std::future<SimulatedRecording>> pending;
   for (std::size_t k = 0; k < recordings_.size(); ++k)
-    pending.push_back(std::async(threads_ > 1 ? std::launch::async : std::launch::deferred, [this, k, &edit] {
+    pending.push_back(std::async(threads_ > 1 ? std::launch::async : std::launch::deferred, [this, k, &edit, start_shift] {
       const std::vector<StartOverride>& starts = starts_[k];
       const NetlistEdit started = [&](Netlist& n, const Library&) {
         for (const StartOverride& s : starts)
           for (InstanceDecl& i : n.components)
-            if (i.name == s.instance) i.parameters[s.parameter] = generated_value(s.value, recordings_[k].file + ": inferred start");
+            if (i.name == s.instance)
+              i.parameters[s.parameter] = generated_value(std::clamp(s.value + start_shift, 0.0, 1.0), recordings_[k].file + ": inferred start");
         apply_effect(edit, n, recordings_[k].file);
       };
       return simulate_recording(model_path_, recordings_[k], started);

@@ -45,7 +45,9 @@ class RecordingSet {
   bool empty() const { return recordings_.empty(); }
   // Every recording simulated with `edit` applied (one evaluation; a change meant for one
   // recording only on that one); counts evaluations.
-  std::vector<SimulatedRecording> simulate(const EffectEdit& edit = {}) const;
+  // `start_shift` is added to every start inferred from a recording (the SOC from the voltage):
+  // the sensitivity of the residual to where a recording started, which every fit then frees.
+  std::vector<SimulatedRecording> simulate(const EffectEdit& edit = {}, double start_shift = 0.0) const;
   int evaluations() const { return evaluations_; }
   // Starts inferred from each recording itself (soc_start_from_voltage), applied to every simulation.
   const std::vector<std::vector<StartOverride>>& inferred_starts() const { return starts_; }

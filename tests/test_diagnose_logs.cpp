@@ -218,13 +218,36 @@ TEST(DiagnoseLogs, AConcealedCabinHeaterIsFoundThroughTheLogsAmbientTemperature)
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
   EXPECT_NEAR(json_number(json, {"verdict", "parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(json, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
-  EXPECT_NEAR(json_number(json, {"energy_J", "summer.csv"}), 0.0, 0.01 * winter.heater_J) << "off in the dead band";
+  EXPECT_NEAR(json_number(json, {"energy_J", winter.log}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
+  EXPECT_NEAR(json_number(json, {"energy_J", summer.log}), 0.0, 0.01 * winter.heater_J) << "off in the dead band";
   EXPECT_NE(json.find("\"verdicts\": [{\"effect\": \"ambient_load\""), std::string::npos);
-  const std::size_t defects = json.find("\"defects\": {\"winter.csv\": [{\"channel\": \"battery.v\", \"kind\": \"spike\"");
+  const std::size_t defects = json.find("\"defects\": {\"" + winter.log + "\": [{\"channel\": \"battery.v\", \"kind\": \"spike\"");
   EXPECT_NE(defects, std::string::npos) << json.substr(json.find("\"defects\""), 300);
   EXPECT_NEAR(json_number(json.substr(defects), {"t_start"}), 123.4, 0.05);
   EXPECT_NE(run.out.find("spike"), std::string::npos) << "standard output says so";
+  // Replayed through the map, the revised model gets each log's ambient temperature, start and
+  // drive as diagnose did: the after figure to 0.1 %, and on the winter log the truth's energy
+  // (the log's own v*i, the truth's simulation), which the model as written misses by the heater.
+  for (const TruthLog* log : {&winter, &summer}) {
+    const auto replay = run_lever({"simulate", dir.file("out/model_revised.toml"), "--replay", log->log, "--map",
+                                   source_path("models/maps/bmw_i3_log.toml")});
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    const std::string context = replay.out.substr(replay.out.find("context: "), 60);
+    EXPECT_NE(context.find("T_ambient"), std::string::npos) << replay.out;
+    const std::size_t entry = json.find("\"" + log->log + "\": {\"full_path\": ");
+    ASSERT_NE(entry, std::string::npos) << log->log;
+    const double after = json_number(json.substr(entry), {"after", "energy_error_pct"});
+    const std::size_t at = replay.out.find("error ");
+    ASSERT_NE(at, std::string::npos) << replay.out;
+    EXPECT_NEAR(std::strtod(replay.out.c_str() + at + 6, nullptr), after, 0.1) << replay.out;
+  }
+  {
+    const std::size_t entry = json.find("\"" + winter.log + "\": {\"full_path\": ");
+    const double before = json_number(json.substr(entry), {"before", "energy_error_pct"});
+    const double after = json_number(json.substr(entry), {"after", "energy_error_pct"});
+    EXPECT_GT(before, 10.0) << "the heater the model as written lacks";
+    EXPECT_LT(std::abs(after), 2.0);
+  }
   // the revised model runs on its own, heater unbound (20 C, inside the dead band)
   const auto revised = run_lever({"simulate", dir.file("out/model_revised.toml"), "--cycle", "udds", "--stop-time", "60",
                                   "--signals", "body.v", "-o", dir.file("revised.csv")});
@@ -252,7 +275,7 @@ TEST(DiagnoseLogs, AnAirConditioningIsSizedWithThePacksVoltageLevelFree) {
   if (load.empty()) load = found_effect(json, "ambient_load");  // at a constant ambient, the same load
   ASSERT_FALSE(load.empty()) << run.out;
   EXPECT_EQ(json.find("\"verdict\": {\"effect\": \"sensor_offset\""), std::string::npos) << run.out;
-  EXPECT_NEAR(json_number(load, {"energy_J", "fitted.csv"}), kAc * kSeconds, 0.15 * kAc * kSeconds) << run.out;
+  EXPECT_NEAR(json_number(load, {"energy_J", fitted.log}), kAc * kSeconds, 0.15 * kAc * kSeconds) << run.out;
 }
 
 // Winter and summer fitted together, none held out: the heater is inactive on the summer log
@@ -267,7 +290,7 @@ TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   EXPECT_NE(json.find("\"verdict\": {\"effect\": \"ambient_load\""), std::string::npos) << run.out;
   EXPECT_NEAR(json_number(json, {"verdict", "parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(json, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
+  EXPECT_NEAR(json_number(json, {"energy_J", winter.log}), winter.heater_J, 0.2 * winter.heater_J) << run.out;
   const std::size_t verdicts = json.find("\"verdicts\": [");
   ASSERT_NE(verdicts, std::string::npos);
   const std::string found = json.substr(verdicts, json.find("\"energy_J\"", verdicts) - verdicts);
@@ -292,7 +315,7 @@ TEST(DiagnoseLogs, AHeaterAndAHillAreFoundOneAfterTheOther) {
   // whichever came first, each as refitted together with the other
   EXPECT_NEAR(json_number(grade, {"parameters", "scale[winter.csv]"}), 1.0, 0.15) << run.out;
   EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.15 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.2 * winter.heater_J);
+  EXPECT_NEAR(json_number(heater, {"energy_J", winter.log}), winter.heater_J, 0.2 * winter.heater_J);
   // in whichever round, the heater is a load the model left out, not a parameter it has wrong
   // (a later round's edit carries the earlier effects' changes too)
   EXPECT_NE(heater.find("The model left out ambient_load"), std::string::npos) << heater;
@@ -432,7 +455,7 @@ TEST(DiagnoseLogs, AHeaterBesideAPayloadTakesNoneOfItsEnergy) {
   const std::string heater = found_effect(json, "ambient_load");
   ASSERT_FALSE(heater.empty()) << run.out;
   EXPECT_NEAR(json_number(heater, {"parameters", "G_heat"}), kGHeat, 0.03 * kGHeat) << run.out;
-  EXPECT_NEAR(json_number(heater, {"energy_J", "winter.csv"}), winter.heater_J, 0.03 * winter.heater_J);
+  EXPECT_NEAR(json_number(heater, {"energy_J", winter.log}), winter.heater_J, 0.03 * winter.heater_J);
   EXPECT_TRUE(found_effect(json, "mass_error").empty()) << run.out;
 }
 

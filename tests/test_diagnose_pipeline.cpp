@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "bench/concealed/concealed.hpp"
 #include "diagnose/diagnosis.hpp"
+#include "tests/support/summary_json.hpp"
 #include "tests/support/run_lever.hpp"
 
 namespace lever::test {
@@ -89,6 +91,65 @@ TEST(DiagnosePipeline, CommandLineWritesTheDiagnosisAndARevisedModelThatRuns) {
   const CliRun sim = run_lever({"simulate", revised, "--cycle", source_path("tests/models/diagnose_cycle_60s.csv"), "-o",
                                 dir.file("revised.csv"), "--signals", "fitted_load.P_elec"});
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
+}
+
+// The battery-energy error `lever simulate --replay` prints ("error +1.234 %"), NaN when absent.
+double replayed_error_pct(const std::string& out) {
+  const std::size_t at = out.find("error ");
+  return at == std::string::npos ? NAN : std::strtod(out.c_str() + at + 6, nullptr);
+}
+
+// The simulated energy it prints ("simulated 12.34 MJ") in joules.
+double replayed_simulated_J(const std::string& out) {
+  const std::size_t at = out.find("simulated ");
+  return at == std::string::npos ? NAN : 1e6 * std::strtod(out.c_str() + at + 10, nullptr);
+}
+
+// Two recordings with the same file name in two folders: diagnosis.json keeps them apart (by
+// path), records how each was driven and started, and `lever simulate model_revised.toml
+// --replay` reproduces each one's after figure to 0.1 %, the held-out one's simulated energy
+// near the truth's own (the truth netlist's simulation, not lever diagnose's).
+TEST(DiagnosePipeline, TheRevisedModelReplaysEachRecordingsAfterFigure) {
+  const ScratchDirectory dir;
+  const concealed::CaseFiles c = make(dir, "constant_load", 2);
+  ASSERT_EQ(c.fit_paths().size(), 1u);
+  ASSERT_EQ(c.holdout_paths().size(), 1u);
+  std::filesystem::create_directories(dir.file("a"));
+  std::filesystem::create_directories(dir.file("b"));
+  const std::string fitted = dir.file("a/trip.csv"), held = dir.file("b/trip.csv");
+  std::filesystem::copy_file(c.fit_paths()[0], fitted);
+  std::filesystem::copy_file(c.holdout_paths()[0], held);
+  const std::string report = dir.file("report");
+  const CliRun run = run_lever({"diagnose", source_path("models/volt_ev.toml"), "--recording", fitted, "--holdout", held,
+                                "--report", report});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("verdict: constant_load"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("in-sample"), std::string::npos) << "before/after on the fitted recording too: " << run.out;
+  const std::string json = read_file(report + "/diagnosis.json");
+  const std::string revised = report + "/model_revised.toml";
+  ASSERT_TRUE(std::filesystem::exists(revised));
+  for (const std::string& path : {fitted, held}) {
+    const std::string key = "\"" + path + "\": {\"full_path\": ";
+    const std::size_t entry = json.find(key);
+    ASSERT_NE(entry, std::string::npos) << path << " in " << json.substr(0, 2000);
+    // the drives and starts diagnose used
+    EXPECT_NE(json.find("\"driven\": [\"cycle.v_target\"", entry), std::string::npos);
+    EXPECT_NE(json.find("\"started\": [", entry), std::string::npos);
+    const double after = json_number(json.substr(entry), {"after", "energy_error_pct"});
+    ASSERT_TRUE(std::isfinite(after)) << json.substr(entry, 1500);
+    const CliRun replay = run_lever({"simulate", revised, "--replay", path});
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    EXPECT_NE(replay.out.find("driven by: cycle.v_target"), std::string::npos) << replay.out;
+    EXPECT_NEAR(replayed_error_pct(replay.out), after, 0.1) << replay.out;
+    // the load's energy on each, by path: two entries, not one "trip.csv"
+    EXPECT_GT(json_number(json, {"energy_J", path}), 0.0) << path;
+  }
+  // held out: the revised model's energy is the truth's, which the model as written missed
+  const CliRun replay = run_lever({"simulate", revised, "--replay", held});
+  const concealed::RecordingInfo& truth = c.recordings[1];
+  ASSERT_TRUE(truth.held_out);
+  EXPECT_LT(std::abs(replayed_simulated_J(replay.out) - truth.energy_truth), 0.25 * std::abs(truth.energy_base - truth.energy_truth))
+      << replay.out;
 }
 
 TEST(DiagnosePipeline, BadRecordingExitsWithTwoAndNamesTheFile) {

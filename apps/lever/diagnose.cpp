@@ -2,7 +2,10 @@
 // checked on held-out recordings (docs/diagnose.md).
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <memory>
 #include <filesystem>
 #include <iostream>
 
@@ -14,6 +17,7 @@
 #include "diagnose/diagnosis.hpp"
 #include "diagnose/diagnosis_json.hpp"
 #include "diagnose/log_import.hpp"
+#include "diagnose/verdict_words.hpp"
 
 namespace lever::cli {
 namespace {
@@ -72,9 +76,33 @@ void print_candidates(const std::vector<diagnose::CandidateResult>& candidates) 
   for (const diagnose::CandidateResult& c : candidates) {
     const std::string where = c.channel.empty() ? c.component : c.channel;
     std::snprintf(line, sizeof line, "  %-6s %-22s %-12s dBIC %9s  held-out %7s %%  %s\n", c.passed ? "PASS" : "fail",
-                  c.effect.c_str(), where.c_str(), figure(c.delta_bic_calibrated).c_str(), figure(c.holdout_gain_pct).c_str(),
+                  c.effect.c_str(), where.c_str(), figure(c.delta_bic_calibrated).c_str(), diagnose::gain_cell(c.holdout_gain_pct).c_str(),
                   c.reason.c_str());
     std::cout << line;
+  }
+}
+
+// Each recording's battery-energy error before and after (the revised netlist replayed, as
+// `lever simulate model_revised.toml --replay` gives it), the one the effects move most first.
+void print_recordings(const diagnose::Diagnosis& d) {
+  if (d.found.empty() || d.recordings.empty()) return;
+  std::vector<const diagnose::RecordingFigures*> order;
+  for (const diagnose::RecordingFigures& r : d.recordings) order.push_back(&r);
+  const auto share = [](const diagnose::RecordingFigures* r) {
+    const double base = r->before.simulated_energy_J.value_or(0.0);
+    return r->effect_energy_J && base != 0.0 ? std::abs(*r->effect_energy_J / base) : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return share(a) > share(b); });
+  std::cout << "  battery-energy error per recording, model as written -> revised model (replayed), largest effect first:\n";
+  for (const diagnose::RecordingFigures* r : order) {
+    char line[400];
+    const auto pct = [](const std::optional<double>& v) { return v ? figure(*v) + " %" : std::string("n/a"); };
+    const std::string after = r->after ? pct(r->after->energy_error_pct) : std::string("n/a");
+    std::snprintf(line, sizeof line, "    %-10s %s: %s -> %s (noise allows %.2g %%)", r->held_out ? "held out" : "in-sample",
+                  r->before.recording.c_str(), pct(r->before.energy_error_pct).c_str(), after.c_str(), r->allowed_energy_pct);
+    std::cout << line;
+    if (r->effect_energy_J) std::cout << "; the effects draw " << figure(*r->effect_energy_J / 1e6) << " MJ";
+    std::cout << "\n";
   }
 }
 
@@ -82,6 +110,7 @@ void print_verdict(const diagnose::Diagnosis& d) {
   std::cout << "verdict: " << d.verdict.effect;
   if (!d.verdict.component.empty()) std::cout << " in " << d.verdict.component;
   std::cout << "\n  " << d.verdict.explanation << "\n";
+  if (!d.verdict.why.empty()) std::cout << "  why: " << d.verdict.why << "\n";
   if (!d.verdict.indistinguishable.empty()) {
     std::cout << "  the data fit these as well (a set, not a guess):";
     for (const std::string& s : d.verdict.indistinguishable) std::cout << " " << s;
@@ -90,6 +119,7 @@ void print_verdict(const diagnose::Diagnosis& d) {
   const diagnose::HoldoutFigures& with_first = d.found.empty() ? d.holdout_after : d.found.front().holdout_after;
   std::cout << "  held out: battery-energy error " << percent(d.holdout_before.energy_error_pct) << " -> "
             << percent(with_first.energy_error_pct) << "\n";
+  print_recordings(d);
   if (d.found.size() < 2 && d.remaining.effect == d.verdict.effect) return;
   // Each effect found was inserted and the recordings diagnosed again.
   for (std::size_t k = 1; k < d.found.size(); ++k) {
@@ -105,16 +135,31 @@ void print_verdict(const diagnose::Diagnosis& d) {
     for (const auto& [file, joules] : f.energy_J) std::cout << " " << file << " " << figure(joules / 1e6) << " MJ";
     std::cout << "\n";
   }
-  if (!d.found.empty())
-    std::cout << "after " << d.found.size() << " effect" << (d.found.size() > 1 ? "s" : "") << ": " << d.remaining.effect
-              << (d.remaining.effect == "none" || d.remaining.effect == "unexplained" ? "\n  " + d.remaining.explanation : "")
-              << "\n  held out with all of them: battery-energy error " << percent(d.holdout_before.energy_error_pct)
-              << " -> " << percent(d.holdout_after.energy_error_pct) << "\n";
+  if (d.found.empty()) return;
+  std::string names;
+  for (const diagnose::FoundEffect& f : d.found) names += (names.empty() ? "" : ", ") + f.verdict.effect;
+  // what the last round said, with every effect found in: nothing more, or a rest no candidate explains
+  std::cout << "with " << names << " in the model: "
+            << (d.remaining.effect == "unexplained" ? "a mismatch remains that no further candidate explains"
+                                                    : "no further effect is needed")
+            << "\n  " << d.remaining.explanation << "\n  held out with all of them: battery-energy error "
+            << percent(d.holdout_before.energy_error_pct) << " -> " << percent(d.holdout_after.energy_error_pct) << "\n";
 }
 
-// A bar on the terminal while the fits run; nothing when standard error is not a terminal.
+// A bar on the terminal while the fits run; off a terminal (a log, a pipe), a line per stage: each
+// candidate as its fit begins, with the evaluations so far and the time since the start.
 std::function<void(int, int, const std::string&)> progress_bar() {
-  if (!::isatty(STDERR_FILENO)) return {};
+  if (!::isatty(STDERR_FILENO)) {
+    const auto started = std::chrono::steady_clock::now();
+    auto last = std::make_shared<std::string>();
+    return [started, last](int done, int total, const std::string& what) {
+      const std::string stage = what.substr(0, what.find(' '));
+      if (stage == *last) return;
+      *last = stage;
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::fprintf(stderr, "diagnose: %4d/%-4d %6.0f s  %s\n", done, total, seconds, what.c_str());
+    };
+  }
   return [](int done, int total, const std::string& what) {
     constexpr int kWidth = 30;
     const int filled = total > 0 ? std::min(kWidth, done * kWidth / total) : 0;
@@ -172,7 +217,7 @@ std::function<int()> add_diagnose(CLI::App& app) {
       std::cerr << diagnose::unmapped_columns_note(logs, diagnose::read_log_map(args->map));
     }
     const diagnose::Diagnosis d = diagnose::run_diagnosis(request);
-    if (request.progress) std::fprintf(stderr, "\r%*s\r", 100, "");
+    if (request.progress && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\r%*s\r", 100, "");
     for (const auto& [file, defects] : d.defects)
       if (!defects.empty()) std::cout << diagnose::describe_defects(file, defects);
     for (std::size_t r = 0; r < d.baselines.size(); ++r) {

@@ -1,4 +1,5 @@
 #include "apps/lever/diagnose_report.hpp"
+#include "diagnose/verdict_words.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,9 +29,7 @@ std::string number(double v, const char* format = "%.4g") {
   return buffer;
 }
 
-std::string parameter_text(const diagnose::FittedParameter& p) {
-  return p.name + " = " + number(p.value) + " \u00b1 " + number(p.sigma, "%.2g") + (p.unit.empty() ? "" : " " + p.unit);
-}
+std::string parameter_text(const diagnose::FittedParameter& p) { return diagnose::parameter_words(p, "\u00b1"); }
 
 std::string parameters_text(const std::vector<diagnose::FittedParameter>& parameters) {
   std::string out;
@@ -117,6 +116,31 @@ void defects_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   html.close();
 }
 
+// Each recording's battery-energy error before and after, fitted ones marked in-sample, the one
+// the effects move most first; the after figure is the revised netlist replayed (`lever simulate
+// model_revised.toml --replay RECORDING`).
+void recordings_table(SvgWriter& html, const diagnose::Diagnosis& d) {
+  if (d.found.empty() || d.recordings.empty()) return;
+  std::vector<const diagnose::RecordingFigures*> order;
+  for (const diagnose::RecordingFigures& r : d.recordings) order.push_back(&r);
+  const auto share = [](const diagnose::RecordingFigures* r) {
+    const double base = r->before.simulated_energy_J.value_or(0.0);
+    return r->effect_energy_J && base != 0.0 ? std::abs(*r->effect_energy_J / base) : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return share(a) > share(b); });
+  const auto pct = [](const std::optional<double>& v) { return v ? number(*v, "%.3g") + " %" : std::string("n/a"); };
+  html.text("h3", {}, "Battery energy per recording, before and after (the revised model replayed)");
+  html.open("table", {{"class", "recordings"}});
+  header(html, {"recording", "role", "model as written", "revised model", "noise allows", "effects' energy [MJ]"});
+  for (const diagnose::RecordingFigures* r : order)
+    row(html,
+        {r->before.recording, r->held_out ? "held out" : "fitted (in-sample)", pct(r->before.energy_error_pct),
+         r->after ? pct(r->after->energy_error_pct) : std::string("n/a"), number(r->allowed_energy_pct, "%.2g") + " %",
+         r->effect_energy_J ? number(*r->effect_energy_J / 1e6, "%.3g") : std::string("n/a")},
+        {false, false, true, true, true, true}, {{"class", "recording"}});
+  html.close();
+}
+
 void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
   const diagnose::Verdict& v = d.verdict;
   html.text("h2", {}, "Verdict");
@@ -132,7 +156,9 @@ void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     row(html, {"fit the data as well", set});
   }
   html.close();
+  if (!v.why.empty()) html.text("p", {{"class", "why"}}, "Why it won: " + v.why);
   found_section(html, d);
+  recordings_table(html, d);
   html.text("h3", {}, "Held-out figures, before and after");
   holdout_table(html, d);
 }
@@ -205,7 +231,7 @@ void candidates_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     html.text("td", {}, c.channel);
     html.text("td", {}, parameters_text(c.parameters));
     html.text("td", {{"class", "num"}}, number(c.delta_bic_calibrated, "%.1f"));
-    html.text("td", {{"class", "num"}}, number(c.holdout_gain_pct, "%.3g"));
+    html.text("td", {{"class", "num"}}, diagnose::gain_cell(c.holdout_gain_pct));
     html.text("td", {{"class", "num"}}, number(c.energy_share_pct, "%.3g"));
     html.text("td", {{"class", c.passed ? "passed" : "failed"}}, c.passed ? "passed" : "failed");
     html.text("td", {}, c.reason);

@@ -13,6 +13,7 @@
 #include "core/model.hpp"
 #include "diagnose/drive_from_recording.hpp"
 #include "diagnose/log_import.hpp"
+#include "diagnose/replay.hpp"
 #include "solvers/simulator.hpp"
 
 namespace lever::cli {
@@ -28,6 +29,7 @@ struct SimulateArgs {
   bool stats = false;
   std::string cycle;
   std::string map;
+  std::string replay;
   std::string summary_json;
   std::string plot;
 };
@@ -126,9 +128,17 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("--map", args->map,
                   "column map (.toml) reading the --cycle file as a foreign log: the column it maps to the "
                   "DriveCycle's output (cycle.v_target) drives the model, in its unit (docs/diagnose.md)");
+  cmd->add_option("--replay", args->replay,
+                  "recording (or, with --map, log) to replay as lever diagnose compares it: its drives, context, "
+                  "starts and recorded shaft torques; prints recorded against simulated battery energy")
+      ->excludes("--cycle");
   cmd->add_option("--summary-json", args->summary_json, "write the netlist's [summary] values to this JSON file");
   cmd->add_option("--plot", args->plot, "draw the netlist's [plots] into this file: .html (with the summary) or .svg");
   return [args]() {
+    if (!args->replay.empty()) {
+      std::cout << diagnose::describe_replay(diagnose::replay_recording(args->model, args->replay, args->map));
+      return 0;
+    }
     const auto start = std::chrono::steady_clock::now();
     NetlistEdit edit;
     std::unique_ptr<LogCycle> log_cycle;
