@@ -22,6 +22,7 @@
 #include "diagnose/joint_candidate.hpp"
 #include "diagnose/mismatch_component.hpp"
 #include "diagnose/recording_set.hpp"
+#include "diagnose/separation.hpp"
 #include "diagnose/signal_error.hpp"
 #include "diagnose/start_columns.hpp"
 #include "diagnose/switching_thresholds.hpp"
@@ -461,10 +462,25 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
       winner->earlier_energy.push_back(energy);
     }
     const double best = std::min(score(w), scored.size() > 1 ? score(scored[1]) : score(w));
-    for (std::size_t k = 1; k < scored.size(); ++k)
-      if (scored[k].result.passed && score(scored[k]) - best < kGateSettings.indistinguishable_bic)
-        d.verdict.indistinguishable.push_back(scored[k].result.effect + "@" +
-                                              (scored[k].result.channel.empty() ? scored[k].result.component : scored[k].result.channel));
+    // The set the data cannot separate, and for the first few what would: the recorded channel
+    // and recording where their fits differ most, and the signal no recording measures that would.
+    const auto name_of = [](const CandidateResult& r) { return r.effect + "@" + (r.channel.empty() ? r.component : r.channel); };
+    const auto all_runs = [](const Scored& s) {
+      std::vector<SimulatedRecording> runs = s.fit.runs;
+      runs.insert(runs.end(), s.hold_runs.begin(), s.hold_runs.end());
+      return runs;
+    };
+    const std::vector<SimulatedRecording> winner_runs = all_runs(w);
+    for (std::size_t k = 1; k < scored.size(); ++k) {
+      if (!(scored[k].result.passed && score(scored[k]) - best < kGateSettings.indistinguishable_bic)) continue;
+      d.verdict.indistinguishable.push_back(name_of(scored[k].result));
+      if (d.verdict.separations.size() >= 3) continue;
+      const std::vector<SimulatedRecording> other_runs = all_runs(scored[k]);
+      const FittedRuns a{name_of(w.result), &winner_runs, w.result.channel, w.candidate.edit ? 0.0 : w.fit.values[0]};
+      const FittedRuns b{name_of(scored[k].result), &other_runs, scored[k].result.channel,
+                         scored[k].candidate.edit ? 0.0 : scored[k].fit.values[0]};
+      d.verdict.separations.push_back(separation_words(a.name, b.name, separate(a, b, sigma)));
+    }
     const double offset = w.candidate.edit ? 0.0 : w.fit.values[0];
     d.holdout_after = figures(w.hold_runs.empty() ? hold_runs : w.hold_runs, w.result.channel, offset);
     d.verdict.explanation = verdict_explanation(w.candidate, w.result, d.holdout_before, d.holdout_after, inserted);

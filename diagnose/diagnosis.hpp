@@ -75,7 +75,8 @@ struct Verdict {
   std::vector<FittedParameter> parameters;
   std::vector<std::string> indistinguishable;  // "effect@component" the data fit as well (a set, not a guess)
   std::string explanation;                     // plain words
-  std::string why;                             // why it won over the runners-up, plain words ("" for none)
+  std::string why = "";                        // why it won over the runners-up, plain words ("" for none)
+  std::vector<std::string> separations = {};   // for the first of `indistinguishable`: why they are a set, what would separate them
 };
 
 // One effect found, in the order found: each later one was fitted with the earlier ones in the model.

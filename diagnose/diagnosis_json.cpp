@@ -118,7 +118,8 @@ std::string verdict_json(const Verdict& v) {
   return "{\"effect\": " + json_string(v.effect) + ", \"component\": " + json_string(v.component) +
          (v.channel.empty() ? std::string() : ", \"channel\": " + json_string(v.channel)) +
          ", \"parameters\": " + parameters_json(v.parameters) + ", \"indistinguishable\": " +
-         json_list(v.indistinguishable, json_string) + ", \"explanation\": " + json_string(v.explanation) +
+         json_list(v.indistinguishable, json_string) + ", \"separations\": " + json_list(v.separations, json_string) +
+         ", \"explanation\": " + json_string(v.explanation) +
          (v.why.empty() ? std::string() : ", \"why\": " + json_string(v.why)) + "}";
 }
 

@@ -115,6 +115,7 @@ void print_verdict(const diagnose::Diagnosis& d) {
     std::cout << "  the data fit these as well (a set, not a guess):";
     for (const std::string& s : d.verdict.indistinguishable) std::cout << " " << s;
     std::cout << "\n";
+    for (const std::string& s : d.verdict.separations) std::cout << "    " << s << "\n";
   }
   const diagnose::HoldoutFigures& with_first = d.found.empty() ? d.holdout_after : d.found.front().holdout_after;
   std::cout << "  held out: battery-energy error " << percent(d.holdout_before.energy_error_pct) << " -> "

@@ -154,6 +154,7 @@ void verdict_section(SvgWriter& html, const diagnose::Diagnosis& d) {
     std::string set;
     for (const std::string& s : v.indistinguishable) set += (set.empty() ? "" : ", ") + s;
     row(html, {"fit the data as well", set});
+    for (const std::string& why : v.separations) row(html, {"what would separate them", why});
   }
   html.close();
   if (!v.why.empty()) html.text("p", {{"class", "why"}}, "Why it won: " + v.why);
