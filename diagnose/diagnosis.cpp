@@ -385,10 +385,16 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     // offset fitted to 0.5 % of its size lowered the held-out residual over every channel by 3-7 %,
     // the slow voltage and SOC diluting what the current showed). Later rounds keep every channel
     // of a model simulated whole: there the rule let a round invent one more effect.
+    // Effects the fitting recordings cannot tell apart are then compared by the gain over one
+    // channel set for all, every channel (at a shaft as recorded, each one's own as before).
     const bool own_channels = split || earlier.empty();
-    r.holdout_gain_pct = inactive ? held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, own_channels)
-                                  : held_out_gain_pct(baseline, s.fit.residuals, held_out_calibrated(hold_baseline, &c),
-                                                      held_out_calibrated(after, &c), own_channels);
+    const auto gain_over = [&](bool own) {
+      return inactive ? held_out_gain_pct(baseline, s.fit.residuals, hold_baseline, after, own)
+                      : held_out_gain_pct(baseline, s.fit.residuals, held_out_calibrated(hold_baseline, &c),
+                                          held_out_calibrated(after, &c), own);
+    };
+    r.holdout_gain_pct = gain_over(own_channels);
+    r.holdout_rank_gain_pct = own_channels == split ? r.holdout_gain_pct : gain_over(split);
     r.reason = judge_held_out(r.holdout_gain_pct, before_f.energy_error_pct, after_f.energy_error_pct, inactive_share, &r.passed);
   }
   std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) {
@@ -408,7 +414,7 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
     for (std::size_t k = 1; k < scored.size() && alike(scored[k]); ++k) {
       if (std::find(seen.begin(), seen.end(), scored[k].result.effect) != seen.end()) continue;
       seen.push_back(scored[k].result.effect);
-      if (scored[k].result.holdout_gain_pct > scored[lead].result.holdout_gain_pct) lead = k;
+      if (scored[k].result.holdout_rank_gain_pct > scored[lead].result.holdout_rank_gain_pct) lead = k;
     }
     std::rotate(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(lead),
                 scored.begin() + static_cast<std::ptrdiff_t>(lead) + 1);
@@ -524,6 +530,9 @@ Diagnosis diagnose_round(const DiagnoseRequest& request, const RecordingSet& fit
 // model_revised.toml --replay` drives it: the after figure is the replay's, by construction.
 void replay_revised(const DiagnoseRequest& request, Diagnosis& d) {
   namespace fs = std::filesystem;
+  // a sensor offset alone leaves the model as written: nothing to replay (the after figures read
+  // the channel through the offset, which no netlist carries)
+  if (d.revised_edit.added.empty() && d.revised_edit.changed.empty() && d.revised_edit.removed.empty()) return;
   std::random_device entropy;
   const fs::path variant = fs::temp_directory_path() / ("lever_revised_" + std::to_string(entropy()) + ".toml");
   {

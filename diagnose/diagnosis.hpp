@@ -44,7 +44,10 @@ struct CandidateResult {
   double delta_bic_calibrated = 0.0;  // the same, both sides with the model's own parameters calibrated
                                       // within their tolerance: the evidence gate
   double prior_penalty = 0.0;      // -2 ln of the physical prior at the fitted values; with delta_bic it ranks
-  double holdout_gain_pct = 0.0;   // reduction of the held-out weighted squared residual, %
+  double holdout_gain_pct = 0.0;   // reduction of the held-out weighted squared residual, %: in the
+                                   // first round (and at a shaft as recorded) over the channels it moves
+  double holdout_rank_gain_pct = 0.0;  // the same over one channel set for every candidate (all of them;
+                                       // at a shaft as recorded its own): what decides among effects alike
   double energy_share_pct = 0.0;   // battery-energy change it makes over the fitting recordings, % of it
   bool passed = false;
   std::string reason;              // why it passed or which gate it failed, plain words

@@ -23,7 +23,8 @@ SimulatedRecording pack_run(double current_scale, unsigned seed) {
   run.path = "trip.csv";
   std::mt19937 random(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
-  RecordingColumn v{"battery.v"}, i{"battery.i"};
+  RecordingColumn v, i;
+  v.name = "battery.v", i.name = "battery.i";
   std::vector<double> sv, si;
   for (int k = 0; k <= 6000; ++k) {
     const double t = 0.1 * k;

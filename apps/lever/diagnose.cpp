@@ -97,7 +97,7 @@ void print_recordings(const diagnose::Diagnosis& d) {
   for (const diagnose::RecordingFigures* r : order) {
     char line[400];
     const auto pct = [](const std::optional<double>& v) { return v ? figure(*v) + " %" : std::string("n/a"); };
-    const std::string after = r->after ? pct(r->after->energy_error_pct) : std::string("n/a");
+    const std::string after = r->after ? pct(r->after->energy_error_pct) : std::string("(the model is unchanged)");
     std::snprintf(line, sizeof line, "    %-10s %s: %s -> %s (noise allows %.2g %%)", r->held_out ? "held out" : "in-sample",
                   r->before.recording.c_str(), pct(r->before.energy_error_pct).c_str(), after.c_str(), r->allowed_energy_pct);
     std::cout << line;
