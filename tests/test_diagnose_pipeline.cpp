@@ -21,6 +21,7 @@ concealed::CaseFiles make(const ScratchDirectory& dir, const std::string& effect
   spec.fit_cycles = {source_path("tests/models/diagnose_cycle_300s.csv")};
   spec.holdout_cycles = {"hwfet"};
   spec.sample_hz = 2;
+  if (effect == "constant_load") spec.size = 800;  // [W] well above the detection limit (the draw starts at 30 W)
   return concealed::make_case(spec, dir.file("case"));
 }
 

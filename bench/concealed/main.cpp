@@ -36,12 +36,14 @@ int main(int argc, char** argv) {
   CaseSpec spec;
   std::string fit = "udds,hwfet", holdout = "us06", case_out;
   auto* make = app.add_subcommand("make", "write one case: truth netlists, recordings, truth.json");
-  make->add_option("--effect", spec.effect, "library effect name or null")->required();
+  make->add_option("--effect", spec.effect, "effect kind (bench/concealed/README.md) or null")->required();
   make->add_option("--seed", spec.seed, "seed")->required();
   make->add_option("--out", case_out, "case directory")->required();
   make->add_option("--fit", fit, "fitting cycles: udds, hwfet, us06 or CSV paths, comma separated");
   make->add_option("--holdout", holdout, "held-out cycles, comma separated");
   make->add_option("--sample-hz", spec.sample_hz, "recording sample rate [Hz]");
+  make->add_option("--size", spec.size, "the effect's size in its kind's unit (default: drawn)");
+  make->add_option("--channels", spec.channels, "recorded channel set: vi, vi_soc, vi_soc_temp, vi_soc_temp_motors");
 
   std::string case_dir;
   auto* run = app.add_subcommand("run-case", "diagnose one case, writing DIR/result.tsv");
@@ -49,10 +51,11 @@ int main(int argc, char** argv) {
 
   ProofOptions proof;
   auto* prove = app.add_subcommand("proof", "make and diagnose many cases, writing DIR/proof.md");
-  prove->add_option("--effects", proof.effects, "effect cases (cycling through the library's effects)");
+  prove->add_option("--effects", proof.effects, "effect cases (cycling through the effect kinds)");
   prove->add_option("--nulls", proof.nulls, "null cases");
   prove->add_option("--out", proof.out, "output directory")->required();
   prove->add_option("-j,--jobs", proof.jobs, "cases at a time (child processes)");
+  prove->add_option("--seed", proof.seed, "the draw (default: a fresh one, written to DIR/seed and proof.md)");
   prove->add_flag("--table-only", proof.table_only, "only rewrite proof.md from the cases already run");
 
   CLI11_PARSE(app, argc, argv);

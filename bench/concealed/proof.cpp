@@ -4,7 +4,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <random>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -63,29 +66,47 @@ std::string join(const std::vector<std::string>& v) {
 
 std::vector<ProofCase> proof_cases(const ProofOptions& options) {
   std::vector<ProofCase> cases;
-  const auto add = [&](const std::string& effect, unsigned seed) {
+  std::seed_seq seq{options.seed, 0x9e3779b9u};
+  std::mt19937 rng(seq);
+  const auto add = [&](const std::string& effect) {
     ProofCase c;
     c.dir = options.out + "/case_" + std::to_string(cases.size() + 1);
     c.spec.effect = effect;
-    c.spec.seed = seed;
-    // The seed rotates which cycle is held out.
-    for (std::size_t k = 0; k < kCycles.size(); ++k)
-      (k == seed % kCycles.size() ? c.spec.holdout_cycles : c.spec.fit_cycles).push_back(kCycles[k]);
+    c.spec.seed = static_cast<unsigned>(rng());
+    const auto& sets = channel_set_names();
+    c.spec.channels = sets[std::uniform_int_distribution<std::size_t>(0, sets.size() - 1)(rng)];
+    std::vector<std::string> cycles = kCycles;
+    std::shuffle(cycles.begin(), cycles.end(), rng);
+    const std::size_t fitted = std::bernoulli_distribution(0.5)(rng) ? 1 : 2;
+    c.spec.fit_cycles.assign(cycles.begin(), cycles.begin() + fitted);
+    c.spec.holdout_cycles.assign(cycles.begin() + fitted, cycles.end());
     cases.push_back(c);
   };
-  const auto& names = effect_names();
-  for (int k = 0; k < options.effects; ++k) add(names[k % names.size()], static_cast<unsigned>(k + 1));
-  for (int k = 0; k < options.nulls; ++k) add("null", static_cast<unsigned>(1001 + k));
+  // Every kind as often as the count allows; which kinds get the extra cases is the seed's.
+  std::vector<std::string> kinds = kind_names();
+  std::shuffle(kinds.begin(), kinds.end(), rng);
+  for (int k = 0; k < options.effects; ++k) add(kinds[k % kinds.size()]);
+  for (int k = 0; k < options.nulls; ++k) add("null");
   return cases;
 }
 
-int run_proof(const ProofOptions& options) {
+int run_proof(const ProofOptions& given) {
+  ProofOptions options = given;
   std::filesystem::create_directories(options.out);
+  const std::string seed_file = options.out + "/seed";
+  if (options.seed == 0 && options.table_only) {
+    std::ifstream in(seed_file);
+    if (!(in >> options.seed)) throw std::runtime_error("--table-only needs --seed, or " + seed_file);
+  }
+  while (options.seed == 0) options.seed = std::random_device{}();
+  write_file_atomically(seed_file, [&](std::ostream& out) { out << options.seed << "\n"; });
+  std::cerr << "proof: seed " << options.seed << "\n";
   const std::vector<ProofCase> cases = proof_cases(options);
   std::vector<std::vector<std::string>> make, diagnose;
   for (const ProofCase& c : cases) {
     make.push_back({options.self, "make", "--effect", c.spec.effect, "--seed", std::to_string(c.spec.seed), "--fit",
-                    join(c.spec.fit_cycles), "--holdout", join(c.spec.holdout_cycles), "--out", c.dir});
+                    join(c.spec.fit_cycles), "--holdout", join(c.spec.holdout_cycles), "--channels", c.spec.channels,
+                    "--out", c.dir});
     diagnose.push_back({options.self, "run-case", c.dir});
   }
   int failed = 0;
@@ -102,12 +123,17 @@ int run_proof(const ProofOptions& options) {
     } catch (const std::exception& e) {
       CaseFiles missing;
       missing.dir = c.dir;
+      missing.truth.kind = c.spec.effect;
       missing.truth.effect = c.spec.effect == "null" ? "none" : c.spec.effect;
+      missing.channels = c.spec.channels;
       made.push_back(missing);
     }
     results.push_back(read_result(c.dir));
   }
-  const std::string md = proof_markdown(made, results);
+  const std::string md = proof_markdown(
+      made, results,
+      "Draw: `lever_concealed proof --effects " + std::to_string(options.effects) + " --nulls " +
+          std::to_string(options.nulls) + " --seed " + std::to_string(options.seed) + "`\n");
   write_file_atomically(options.out + "/proof.md", [&](std::ostream& out) { out << md; });
   std::cout << md;
   return failed == 0 ? 0 : 1;

@@ -16,12 +16,20 @@ std::string cycle_file(const std::string& cycle) {
   return std::filesystem::absolute(cycle).lexically_normal().string();
 }
 
-std::string variant_text(const std::string& base, const std::string& body) {
+std::string truth_components_path() { return std::string(LEVER_SOURCE_DIR) + "/bench/concealed/truth_components.toml"; }
+
+std::string variant_text(const std::string& base, const std::string& body, const std::string& library) {
   // json_string's escapes are valid in a TOML basic string.
-  return "[model]\nbase = " + json_string(base) + "\n" + body;
+  std::string model = "[model]\nbase = " + json_string(base) + "\n";
+  if (!library.empty()) model += "library = [" + json_string(library) + "]\n";
+  return model + body;
 }
 
-std::string interval_text(double interval) { return "\n[settings]\ninterval = " + number_text(interval) + "\n"; }
+// rtol 1e-6, not the Volt's 1e-4: at 1e-4 the solver's own error is 0.06 % of a cycle's energy, a
+// tenth of the smallest effects drawn, and a truth should carry no error it does not declare.
+std::string interval_text(double interval) {
+  return "\n[settings]\ninterval = " + number_text(interval) + "\nrtol = 1e-6\n";
+}
 
 std::string conditions_text(const Conditions& c) {
   return "\n[components.battery]\nSOC_start = " + number_text(c.soc) + "\nT_start = " + number_text(c.temperature) +
