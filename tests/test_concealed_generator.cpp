@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -151,6 +152,18 @@ TEST(ConcealedGenerator, CubicDragDissipatesTheIntegralOfKTimesSpeedToTheFourth)
   const double expected = concealed::integral(run.time, power);
   ASSERT_GT(expected, 0);
   EXPECT_NEAR(r.energy_effect, expected, 3e-3 * expected);
+}
+
+TEST(ConcealedGenerator, OnlyTheCaseRunnerReadsDiagnoseTheGeneratorDoesNot) {
+  // The truths must not be built with diagnose's candidate code: a shared error would cancel.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("bench/concealed"))) {
+    const std::string name = entry.path().filename().string();
+    if (name == "run_case.cpp" || (entry.path().extension() != ".cpp" && entry.path().extension() != ".hpp")) continue;
+    ++files;
+    EXPECT_EQ(read_file(entry.path().string()).find("#include \"diagnose/"), std::string::npos) << name;
+  }
+  EXPECT_GT(files, 10);
 }
 
 TEST(ConcealedGenerator, SizesAreLogUniformOverTheDeclaredRange) {
