@@ -17,8 +17,9 @@ struct Effect {
   std::string energy_signal;  // its integral as the solver keeps it [J], where the component has one
 };
 
-// How a kind's size is drawn: log-uniform over [lo, hi], in the size's own unit. The ranges and
-// why (the energy each end moves) are in bench/concealed/README.md.
+// How a kind's size is drawn: log-uniform over [lo, hi], in the size's own unit; a size is a
+// magnitude (the sign, where there is one, is drawn apart). The ranges and why (the energy each
+// end moves) are in bench/concealed/README.md.
 struct SizeRange {
   std::string name;  // "P [W]", "tau at 400 rad/s [N*m]", ...
   double lo = 0, hi = 0;

@@ -22,6 +22,13 @@ std::string fmt(const std::optional<double>& x, const char* format = "%.2f") { r
 std::string share(int n, int total) {
   return std::to_string(n) + "/" + std::to_string(total) + (total ? fmt(" (%.0f %%)", 100.0 * n / total) : "");
 }
+// A markdown table cell: a '|' of the text would end it.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
 std::string size_text(double x) { return fmt(x >= 100 ? "%.0f" : x >= 1 ? "%.3g" : "%.2g", x); }
 
 std::string verdict(const CaseResult& r) {
@@ -89,8 +96,8 @@ std::string proof_markdown(const std::vector<CaseFiles>& cases, const std::vecto
     }
     out << "| " << std::filesystem::path(c.dir).filename().string() << " | " << t.kind << " | " << c.channels << " | "
         << cycles(c, false) << " / " << cycles(c, true) << " | "
-        << (t.effect == "none" ? "-" : size_text(t.size) + " " + t.size_name) << " | " << fmt("%.2f", s.moved_fit_pct)
-        << " / " << fmt("%.2f", s.moved_holdout_pct) << " | " << verdict(r) << " | " << s.parameter_text << " | "
+        << (t.effect == "none" ? "-" : cell(size_text(t.size) + " " + t.size_name)) << " | " << fmt("%.2f", s.moved_fit_pct)
+        << " / " << fmt("%.2f", s.moved_holdout_pct) << " | " << cell(verdict(r)) << " | " << s.parameter_text << " | "
         << fmt(before_worst, "%+.2f") << " / " << fmt(after_worst, "%+.2f") << " | " << fmt("%.1f", r.cpu_seconds)
         << " |\n";
     if (!r.error.empty()) ++errors;
