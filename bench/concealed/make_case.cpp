@@ -65,6 +65,7 @@ double offset_energy(const Results& r, const SensorOffset& offset) {
 CaseFiles make_case(const CaseSpec& spec, const std::string& dir) {
   if (!(spec.sample_hz > 0)) throw std::runtime_error("sample_hz must be positive");
   if (spec.fit_cycles.empty()) throw std::runtime_error("a case needs a fitting cycle");
+  if (spec.size && !(*spec.size > 0)) throw std::runtime_error("size must be positive (a magnitude in the kind's unit)");
   const auto& names = kind_names();
   if (spec.effect != "null" && std::find(names.begin(), names.end(), spec.effect) == names.end())
     throw std::runtime_error("unknown effect '" + spec.effect + "' (expected null or one of the kinds)");
