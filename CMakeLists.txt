@@ -31,6 +31,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/lever_paths.hpp CONTE
 "#pragma once
 #define LEVER_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"
 #define LEVER_COMPONENTS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/components\"
+#define LEVER_LIBRARIES_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/libraries\"
 #define LEVER_BINARY \"$<TARGET_FILE:lever>\"
 ")
 target_include_directories(lever_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

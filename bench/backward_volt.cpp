@@ -161,7 +161,7 @@ MotorPoint motor_point(const Table2D& loss, double loss_scale, double tau_cmd, d
 BackwardVolt BackwardVolt::load(const std::string& netlist_path, const std::string& cycle) {
   Netlist netlist = read_netlist(netlist_path);
   Library library = Library::standard();
-  for (const std::string& file : netlist.library_files) library.load_file(file);
+  for (const std::string& file : netlist.library_files) library.load(file);
   use_drive_cycle(netlist, library, cycle);
   InstanceParameters in(netlist, library);
   const VoltParameters p = read_parameters(in);

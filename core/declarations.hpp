@@ -27,10 +27,19 @@ struct ParameterDecl {
   SourceLoc where;
 };
 
+struct EquationDecl {
+  std::string text;
+  SourceLoc where;
+};
+
 struct PortDecl {
   std::string name;
   std::string domain;  // electrical, rotational, translational, thermal, input, output
   SourceLoc where;
+  // An optional physical port (MSL's useSupport, useHeatPort): the equation that holds in place of
+  // `through = 0` while nothing is connected to it ("support.w = 0", "heatPort.T = T"); "" for none.
+  EquationDecl when_unconnected;
+  std::string doc;
 };
 
 struct VariableDecl {
@@ -42,11 +51,6 @@ struct VariableDecl {
   bool constraint = false;    // a constraint force (tooth force, locked torque): listed by inspect --constraints
   std::string unit;
   std::string doc;
-  SourceLoc where;
-};
-
-struct EquationDecl {
-  std::string text;
   SourceLoc where;
 };
 
@@ -98,6 +102,8 @@ struct ConnectionDecl {
 struct ComponentType {
   std::string name;
   std::string doc;
+  bool partial = false;              // only to be extended, never instantiated (MSL's `partial model`)
+  std::vector<std::string> extends;  // the partials it extends, directly or through another, in order
   std::vector<ParameterDecl> parameters;
   std::vector<PortDecl> ports;
   std::vector<VariableDecl> variables;

@@ -89,6 +89,8 @@ class Flattener {
     const ComponentType* type = library_.find(decl.type);
     if (!type)
       throw InputError("unknown component type '" + decl.type + "'" + suggestion(decl.type), decl.type_where, path);
+    if (type->partial)
+      throw InputError("'" + decl.type + "' is a partial type, only to be extended by others", decl.type_where, path);
     if (!instances_.insert(path).second) throw InputError("duplicate instance '" + path + "'", decl.where, path);
     sys_.instance_where[path] = decl.where;
     check_overrides(*type, decl, path);
@@ -113,6 +115,10 @@ class Flattener {
     instantiate_children(type->components, type->connections, path + ".", type, scope, tables, depth);
     // After the children: a composite's own equations may name their variables (mode = friction.mode).
     for (const EquationDecl& e : type->equations) add_equation(e, *type, path, scope, tables);
+    if (type->components.empty())
+      for (const PortDecl& port : type->ports)
+        if (!port.when_unconnected.text.empty())
+          when_unconnected_[outside_.at(path + "." + port.name)] = {&port.when_unconnected, type, path, &scope, tables};
     apply_start_overrides(decl, path, parent);  // after the children: may name their variables
   }
 
@@ -394,6 +400,11 @@ class Flattener {
       if (first.domain->is_signal) {
         emit_signal_net(members);
       } else if (members.size() == 1 && !connected_[members.front()]) {
+        if (auto optional = when_unconnected_.find(members.front()); optional != when_unconnected_.end()) {
+          const UnconnectedEquation& u = optional->second;
+          add_equation(*u.equation, *u.type, u.path, *u.scope, u.tables);
+          continue;
+        }
         add_generated(sys_.pool.variable(first.through), first.component, first.name + "." + first.domain->through + " = 0",
                       first.where, EquationOrigin::UnconnectedPort);
       } else {
@@ -524,6 +535,15 @@ class Flattener {
   std::set<std::string> instances_;
   std::vector<Endpoint> endpoints_;
   std::vector<bool> connected_;
+  // An optional port's equation while it is left unconnected, by its endpoint.
+  struct UnconnectedEquation {
+    const EquationDecl* equation;
+    const ComponentType* type;
+    std::string path;
+    const ParameterScope* scope;
+    std::map<std::string, TableRef> tables;
+  };
+  std::map<int, UnconnectedEquation> when_unconnected_;
   UnionFind sets_;
   std::unordered_map<std::string, int> outside_, inside_;
   std::map<int, std::pair<std::string, SourceLoc>> net_where_;

@@ -28,8 +28,10 @@ const toml::table& as_table(const toml::node& node, const std::string& file, con
   throw InputError(what + " must be a table", location(node, file));
 }
 
-ParameterDecl read_parameter(const std::string& name, const toml::node& node, const std::string& file) {
-  ParameterDecl p;
+// `inherited`: the declaration of a partial this one refines; the fields written here replace its own.
+ParameterDecl read_parameter(const std::string& name, const toml::node& node, const std::string& file,
+                             const ParameterDecl* inherited = nullptr) {
+  ParameterDecl p = inherited ? *inherited : ParameterDecl{};
   p.name = name;
   p.where = location(node, file);
   const toml::table* t = node.as_table();
@@ -51,8 +53,9 @@ ParameterDecl read_parameter(const std::string& name, const toml::node& node, co
   return p;
 }
 
-VariableDecl read_variable(const std::string& name, const toml::node& node, const std::string& file) {
-  VariableDecl v;
+VariableDecl read_variable(const std::string& name, const toml::node& node, const std::string& file,
+                           const VariableDecl* inherited = nullptr) {
+  VariableDecl v = inherited ? *inherited : VariableDecl{};
   v.name = name;
   v.where = location(node, file);
   const toml::table& t = as_table(node, file, "variable '" + name + "'");
@@ -144,39 +147,151 @@ TableDecl read_table_decl(const std::string& name, const toml::node& node, const
   return d;
 }
 
+// `p = "electrical"`, or `support = { domain = "rotational", unconnected = "support.w = 0", doc = "..." }`.
+PortDecl read_port(const std::string& name, const toml::node& node, const std::string& file) {
+  PortDecl port;
+  port.name = name;
+  const toml::table* t = node.as_table();
+  if (!t) {
+    port.domain = read_string(node, file, "domain of port '" + name + "'");
+    return port;
+  }
+  expect_keys(*t, file, "port '" + name + "'", {"domain", "unconnected", "doc"});
+  const toml::node* domain = t->get("domain");
+  if (!domain) throw InputError("port '" + name + "' needs a domain", location(*t, file));
+  port.domain = read_string(*domain, file, "domain of port '" + name + "'");
+  if (auto u = t->get("unconnected"))
+    port.when_unconnected = {read_string(*u, file, "unconnected equation of port '" + name + "'"), location(*u, file)};
+  if (auto d = t->get("doc")) port.doc = read_string(*d, file, "doc of port '" + name + "'");
+  return port;
+}
+
+template <class Decl>
+Decl* find_named(std::vector<Decl>& decls, const std::string& name) {
+  for (Decl& d : decls) if (d.name == name) return &d;
+  return nullptr;
+}
+
+std::string at(const SourceLoc& where) { return where.file + ":" + std::to_string(where.line); }
+bool same_place(const SourceLoc& a, const SourceLoc& b) { return a.file == b.file && a.line == b.line && a.column == b.column; }
+
+template <class Decl>
+void by_name(std::vector<Decl>& decls) {
+  std::stable_sort(decls.begin(), decls.end(), [](const Decl& a, const Decl& b) { return a.name < b.name; });
+}
+
+// Copies what `base` declares into `type`. Two partials may both bring the same declaration (both
+// extend one partial); two different declarations of one name are an error.
+template <class Decl>
+void inherit_each(std::vector<Decl>& into, const std::vector<Decl>& from, const std::string& what,
+                  const ComponentType& base, const SourceLoc& where) {
+  for (const Decl& d : from) {
+    Decl* have = find_named(into, d.name);
+    if (!have) {
+      into.push_back(d);
+    } else if (!same_place(have->where, d.where)) {
+      throw InputError(what + " '" + d.name + "' of partial " + base.name + " (" + at(d.where) +
+                           ") is also declared by another partial (" + at(have->where) + ")",
+                       where);
+    }
+  }
+}
+
+void inherit(ComponentType& type, const ComponentType& base, const SourceLoc& where) {
+  inherit_each(type.parameters, base.parameters, "parameter", base, where);
+  inherit_each(type.ports, base.ports, "port", base, where);
+  inherit_each(type.variables, base.variables, "variable", base, where);
+  inherit_each(type.tables, base.tables, "table", base, where);
+  inherit_each(type.components, base.components, "component", base, where);
+  for (const EquationDecl& e : base.equations)
+    if (std::none_of(type.equations.begin(), type.equations.end(), [&](const EquationDecl& h) { return same_place(h.where, e.where); }))
+      type.equations.push_back(e);
+  type.connections.insert(type.connections.end(), base.connections.begin(), base.connections.end());
+  for (const std::string& name : base.extends)
+    if (std::find(type.extends.begin(), type.extends.end(), name) == type.extends.end()) type.extends.push_back(name);
+  if (std::find(type.extends.begin(), type.extends.end(), base.name) == type.extends.end()) type.extends.push_back(base.name);
+  if (type.doc.empty()) type.doc = base.doc;
+}
+
+// The names after `extends = "OnePort"` or `extends = ["OnePort", "ConditionalHeatPort"]`, each where written.
+std::vector<std::pair<std::string, SourceLoc>> read_extends(const toml::node& node, const std::string& file) {
+  std::vector<std::pair<std::string, SourceLoc>> out;
+  if (const toml::array* list = node.as_array()) {
+    for (const toml::node& n : *list) out.emplace_back(read_string(n, file, "a partial in extends"), location(n, file));
+  } else {
+    out.emplace_back(read_string(node, file, "extends (a partial type, or an array of them)"), location(node, file));
+  }
+  return out;
+}
+
 ComponentType read_type(const std::string& name, const toml::table& t, const std::string& file,
-                        const SourceLoc& where) {
+                        const SourceLoc& where, const Library::BaseLookup& base_of) {
   ComponentType type;
   type.name = name;
   type.file = file;
   type.base_dir = directory_of(file);
   type.where = where;
   expect_keys(t, file, "component type '" + name + "'",
-              {"doc", "parameters", "ports", "variables", "equations", "tables", "components", "connections"});
+              {"doc", "extends", "partial", "parameters", "ports", "variables", "equations", "tables", "components",
+               "connections"});
   if (auto d = t.get("doc")) type.doc = read_string(*d, file, "doc");
-  if (auto ps = t.get("parameters"))
-    for (auto&& [k, v] : as_table(*ps, file, "parameters")) type.parameters.push_back(read_parameter(std::string(k.str()), v, file));
+  if (auto p = t.get("partial")) {
+    if (!p->is_boolean()) throw InputError("partial must be true or false", location(*p, file));
+    type.partial = p->as_boolean()->get();
+  }
+  if (auto e = t.get("extends"))
+    for (const auto& [base, at_extends] : read_extends(*e, file)) inherit(type, base_of(base, at_extends), at_extends);
+  if (auto ps = t.get("parameters")) {
+    for (auto&& [k, v] : as_table(*ps, file, "parameters")) {
+      const std::string n(k.str());
+      if (ParameterDecl* have = find_named(type.parameters, n)) *have = read_parameter(n, v, file, have);
+      else type.parameters.push_back(read_parameter(n, v, file));
+    }
+  }
   if (auto ps = t.get("ports")) {
     for (auto&& [k, v] : as_table(*ps, file, "ports")) {
-      PortDecl port{std::string(k.str()), read_string(v, file, "domain of port '" + std::string(k.str()) + "'"),
-                    location(k, file)};
+      PortDecl port = read_port(std::string(k.str()), v, file);
+      port.where = location(k, file);
+      if (const PortDecl* have = find_named(type.ports, port.name))
+        throw InputError("port '" + port.name + "' is already declared by a partial this type extends (" + at(have->where) + ")",
+                         port.where);
       type.ports.push_back(port);
     }
   }
-  if (auto vs = t.get("variables"))
-    for (auto&& [k, v] : as_table(*vs, file, "variables")) type.variables.push_back(read_variable(std::string(k.str()), v, file));
+  if (auto vs = t.get("variables")) {
+    for (auto&& [k, v] : as_table(*vs, file, "variables")) {
+      const std::string n(k.str());
+      if (VariableDecl* have = find_named(type.variables, n)) *have = read_variable(n, v, file, have);
+      else type.variables.push_back(read_variable(n, v, file));
+    }
+  }
   if (auto es = t.get("equations")) {
     const toml::array* array = es->as_array();
     if (!array) throw InputError("equations must be an array of strings", location(*es, file));
     for (const toml::node& e : *array) type.equations.push_back({read_string(e, file, "an equation"), location(e, file)});
   }
-  if (auto ts = t.get("tables"))
-    for (auto&& [k, v] : as_table(*ts, file, "tables")) type.tables.push_back(read_table_decl(std::string(k.str()), v, file));
-  if (auto cs = t.get("components")) {
-    for (auto&& [k, v] : as_table(*cs, file, "components"))
-      type.components.push_back(read_instance(std::string(k.str()), as_table(v, file, "component"), file, location(k, file)));
+  if (auto ts = t.get("tables")) {
+    for (auto&& [k, v] : as_table(*ts, file, "tables")) {
+      TableDecl table = read_table_decl(std::string(k.str()), v, file);
+      if (TableDecl* have = find_named(type.tables, table.name)) *have = std::move(table);  // a partial's default replaced
+      else type.tables.push_back(std::move(table));
+    }
   }
-  if (auto cs = t.get("connections")) type.connections = read_connections(*cs, file);
+  if (auto cs = t.get("components")) {
+    for (auto&& [k, v] : as_table(*cs, file, "components")) {
+      InstanceDecl inst = read_instance(std::string(k.str()), as_table(v, file, "component"), file, location(k, file));
+      if (const InstanceDecl* have = find_named(type.components, inst.name))
+        throw InputError("component '" + inst.name + "' is already part of a partial this type extends (" + at(have->where) + ")",
+                         inst.where);
+      type.components.push_back(std::move(inst));
+    }
+  }
+  if (auto cs = t.get("connections")) {
+    std::vector<ConnectionDecl> own = read_connections(*cs, file);
+    type.connections.insert(type.connections.end(), own.begin(), own.end());
+  }
+  // in name order, as a TOML table lists them, whichever partial they come from
+  by_name(type.parameters), by_name(type.ports), by_name(type.variables), by_name(type.tables), by_name(type.components);
   return type;
 }
 
@@ -270,21 +385,59 @@ std::vector<ConnectionDecl> read_connections(const toml::node& node, const std::
   return out;
 }
 
-void Library::load_file(const std::string& path) {
-  toml::table root = parse_toml_file(path);
-  for (auto&& [key, value] : root) {
+void Library::add_types_of(const std::string& path) {
+  // kept whole: a node copied out of its document loses its source position
+  documents_.push_back(std::make_shared<toml::table>(parse_toml_file(path)));
+  for (auto&& [key, value] : *documents_.back()) {
     const std::string name(key.str());
     const toml::table* t = value.as_table();
-    if (!t) throw InputError("'" + name + "' is not a component type (expected a [" + name + "] table)", location(key, path));
-    ComponentType type = read_type(name, *t, path, location(key, path));
-    if (auto it = types_.find(name); it != types_.end()) {
-      const SourceLoc& first = it->second.where;
-      throw InputError("component type '" + name + "' is already defined at " + first.file + ":" +
-                           std::to_string(first.line),
-                       type.where);
-    }
-    types_.emplace(name, std::move(type));
+    const SourceLoc where = location(key, path);
+    if (!t) throw InputError("'" + name + "' is not a component type (expected a [" + name + "] table)", where);
+    const SourceLoc* first = nullptr;
+    if (auto it = types_.find(name); it != types_.end()) first = &it->second.where;
+    if (auto it = unread_.find(name); it != unread_.end()) first = &it->second.where;
+    if (first) throw InputError("component type '" + name + "' is already defined at " + at(*first), where);
+    unread_.emplace(name, UnreadType{t, path, where});
   }
+}
+
+// Reads the types added since the last call, each after the partials it extends (which may come
+// from any file loaded so far). `open` holds the chain being read, to name a cycle.
+const ComponentType& Library::read_unread(const std::string name, const SourceLoc wanted_at,
+                                          std::vector<std::string>& open) {
+  if (auto done = types_.find(name); done != types_.end()) return done->second;
+  auto it = unread_.find(name);
+  if (std::find(open.begin(), open.end(), name) != open.end()) {
+    std::string chain;
+    for (const std::string& n : open) chain += n + " -> ";
+    throw InputError("cyclic extends: " + chain + name, wanted_at);
+  }
+  if (it == unread_.end())
+    throw InputError("extends names '" + name + "', which is not a component type of the library (misspelled, or in a library file not loaded?)",
+                     wanted_at);
+  open.push_back(name);
+  const BaseLookup base_of = [&](const std::string& base, const SourceLoc& where) -> const ComponentType& {
+    return read_unread(base, where, open);
+  };
+  ComponentType type = read_type(name, *it->second.table, it->second.file, it->second.where, base_of);
+  open.pop_back();
+  unread_.erase(it);
+  return types_.emplace(name, std::move(type)).first->second;
+}
+
+void Library::read_all_unread() {
+  while (!unread_.empty()) {
+    std::vector<std::string> open;
+    const auto first = unread_.begin();
+    read_unread(first->first, first->second.where, open);
+  }
+  documents_.clear();  // every type read
+}
+
+void Library::load_file(const std::string& path) {
+  if (!loaded_.insert(std::filesystem::weakly_canonical(path).string()).second) return;
+  add_types_of(path);
+  read_all_unread();
 }
 
 void Library::load_directory(const std::string& dir) {
@@ -294,7 +447,14 @@ void Library::load_directory(const std::string& dir) {
     if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
   if (ec) throw InputError("cannot read component library folder: " + ec.message(), SourceLoc{dir, 0, 0});
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) load_file(f);
+  for (const auto& f : files)
+    if (loaded_.insert(std::filesystem::weakly_canonical(f).string()).second) add_types_of(f);
+  read_all_unread();  // a partial may be in any file of the folder
+}
+
+void Library::load(const std::string& path) {
+  if (std::filesystem::is_directory(path)) load_directory(path);
+  else load_file(path);
 }
 
 Library Library::standard() {
@@ -302,6 +462,45 @@ Library Library::standard() {
   const char* env = std::getenv("LEVER_COMPONENTS");
   lib.load_directory(env && *env ? env : LEVER_COMPONENTS_DIR);
   return lib;
+}
+
+std::string Library::named_libraries_dir() {
+  const char* env = std::getenv("LEVER_LIBRARIES");
+  return env && *env ? env : LEVER_LIBRARIES_DIR;
+}
+
+std::vector<std::string> Library::named_libraries() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(named_libraries_dir(), ec))
+    if (entry.is_directory()) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string library_location(const std::string& written, const std::string& base_dir, const SourceLoc& where) {
+  namespace fs = std::filesystem;
+  const bool named = written.find('/') == std::string::npos && fs::path(written).extension() != ".toml";
+  if (!named) {
+    fs::path p(written);
+    if (p.is_relative()) p = fs::path(base_dir) / p;
+    return p.string();
+  }
+  const fs::path dir = fs::path(Library::named_libraries_dir()) / written;
+  if (!fs::is_directory(dir)) {
+    std::string known;
+    for (const std::string& n : Library::named_libraries()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("no library named '" + written + "' (the named libraries are: " + known +
+                         "; a file of your own is written as a path ending in .toml)",
+                     where);
+  }
+  return dir.string();
+}
+
+void use_library(Netlist& netlist, const std::string& name) {
+  const std::string path = library_location(name, netlist.base_dir, SourceLoc{});
+  auto& files = netlist.library_files;
+  if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(path);
 }
 
 const ComponentType* Library::find(const std::string& name) const {

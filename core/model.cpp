@@ -11,8 +11,10 @@ std::unique_ptr<Model> load_model(const std::string& netlist_path, const std::ve
   model->netlist = read_netlist(netlist_path);
   for (const std::string& assignment : parameter_overrides) set_parameter(model->netlist, assignment);
   model->library = Library::standard();
-  for (const std::string& file : model->netlist.library_files) model->library.load_file(file);
+  for (const std::string& file : model->netlist.library_files) model->library.load(file);
   if (edit) edit(model->netlist, model->library);
+  // an edit may name a library of the parts it adds (lever diagnose's effects)
+  for (const std::string& file : model->netlist.library_files) model->library.load(file);
   model->system = flatten(model->netlist, model->library);
   // Part of flattening: the summary's integrals become states like any other.
   model->summary = add_summary_equations(model->netlist.summary, model->system);

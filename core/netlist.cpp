@@ -56,12 +56,9 @@ Netlist read_netlist_file(const std::string& path, std::vector<std::string>& ope
     if (auto n = t->get("name")) net.name = read_string(*n, path, "model name");
     if (auto l = t->get("library")) {
       const toml::array* files = l->as_array();
-      if (!files) throw InputError("library must be an array of file names", location(*l, path));
-      for (const toml::node& f : *files) {
-        std::filesystem::path p(read_string(f, path, "a library file"));
-        if (p.is_relative()) p = std::filesystem::path(net.base_dir) / p;
-        net.library_files.push_back(p.string());
-      }
+      if (!files) throw InputError("library must be an array of library names or file names", location(*l, path));
+      for (const toml::node& f : *files)
+        net.library_files.push_back(library_location(read_string(f, path, "a library"), net.base_dir, location(f, path)));
     }
   }
   if (net.name.empty()) net.name = std::filesystem::path(path).stem().string();

@@ -280,12 +280,9 @@ void apply_variant(const toml::table& root, const std::string& file, const BaseR
   net.name = model.get("name") ? read_string(*model.get("name"), file, "model name") : fs::path(file).stem().string();
   if (const toml::node* l = model.get("library")) {
     const toml::array* files = l->as_array();
-    if (!files) throw InputError("library must be an array of file names", location(*l, file));
-    for (const toml::node& f : *files) {
-      fs::path p(read_string(f, file, "a library file"));
-      if (p.is_relative()) p = fs::path(net.base_dir) / p;
-      net.library_files.push_back(p.string());
-    }
+    if (!files) throw InputError("library must be an array of library names or file names", location(*l, file));
+    for (const toml::node& f : *files)
+      net.library_files.push_back(library_location(read_string(f, file, "a library"), net.base_dir, location(f, file)));
   }
   remove_instances(read_name_list(model, "remove", file), base, net, edit);
   if (const toml::node* c = root.get("components")) edit_components(*c, file, base, net, edit);

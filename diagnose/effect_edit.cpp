@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/library.hpp"
 #include "diagnose/generated_value.hpp"
 
 namespace lever::diagnose {
@@ -48,6 +49,7 @@ void apply_effect(const EffectEdit& edit, Netlist& netlist, const std::string& r
     n.erase(std::remove_if(n.begin(), n.end(), [](const ConnectionDecl& net) { return net.ends.size() < 2; }), n.end());
   }
   const SourceLoc where{"lever diagnose", 0, 0};
+  if (!edit.added.empty()) use_library(netlist, kEffectsLibrary);
   for (const AddedInstance& a : edit.added) {
     InstanceDecl instance;
     instance.name = a.name;
@@ -80,6 +82,7 @@ std::string effect_variant_text(const EffectEdit& edit, const std::string& base_
       out << "# " << p.instance << "." << p.parameter << " = " << figure(p.value) << " while simulating " << p.recording
           << " only" << (p.comment.empty() ? "" : " (" + p.comment + ")") << "\n";
   out << "\n[model]\nbase = " << quoted(base_written) << "\n";
+  if (!edit.added.empty()) out << "library = [" << quoted(kEffectsLibrary) << "]\n";
   if (!edit.removed.empty()) {
     out << "remove = [";
     for (std::size_t k = 0; k < edit.removed.size(); ++k) out << (k ? ", " : "") << quoted(edit.removed[k]);

@@ -10,6 +10,9 @@
 
 namespace lever::diagnose {
 
+// The named library of the parts an effect adds (libraries/effects/).
+inline const std::string kEffectsLibrary = "effects";
+
 struct AddedInstance {
   std::string name, type;
   std::vector<std::pair<std::string, double>> parameters;  // SI

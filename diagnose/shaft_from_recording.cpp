@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "core/units.hpp"
+#include "core/library.hpp"
 #include "diagnose/generated_value.hpp"
 
 namespace lever::diagnose {
@@ -62,6 +63,7 @@ std::map<std::string, std::string> shaft_from_recording(Netlist& netlist, const 
     instance.where = command->where;
     instance.parameters["channel"] = generated_value(m + ".tau", where);
     netlist.components.push_back(instance);
+    use_library(netlist, "effects");  // RecordedShaftTorque
     // the controller's command goes to the split; the machine reads the recorded torque from it
     for (PortRefDecl& p : command->ends)
       if (p.path == m + ".tau_cmd") p.path = split + ".cmd";

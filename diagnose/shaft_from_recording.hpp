@@ -1,6 +1,6 @@
 // The shaft as recorded (docs/diagnose.md): where a recording measures a machine's torque, the
 // machine is commanded with it and the drive line still gets what the model's controller asked
-// (a RecordedShaftTorque between them, components/candidates.toml). The pack then sees the power
+// (a RecordedShaftTorque between them, libraries/effects/candidates.toml). The pack then sees the power
 // the car really drew at the shaft, so an electrical load is fitted from the electrical channels
 // alone, and not also from a hill, a payload or a braking habit the mechanical model lacks; the
 // mechanical model is judged by the torque it asked for against the recorded torque.

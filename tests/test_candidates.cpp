@@ -1,4 +1,4 @@
-// components/candidates.toml: the candidate physics of `lever diagnose` (issue 5), each in a small
+// libraries/effects/candidates.toml: the candidate physics of `lever diagnose` (issue 5), each in a small
 // netlist (tests/models/candidate_*.toml) against an answer computed here: an RK4 solution, the
 // constant-power current law, the switching instants of a known temperature ramp, a force balance.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// components/volt_drive.toml: SpinLoss and AuxPump against the Volt study's per-cycle energy split
+// libraries/vehicles/volt_drive.toml: SpinLoss and AuxPump against the Volt study's per-cycle energy split
 // (volt_ev_study.txt, Table 11), recomputed here from the EPA speed traces; EVController's rules
 // (study section 2.7) on constant inputs, checked against the torques the rules ask for.
 #include <gtest/gtest.h>

@@ -273,7 +273,7 @@ TEST(VoltEr, ChargeSustainingFuelEconomyWithinTwentyPercentOfTheEpaTests) {
 // The split modes' operating line is 90 % of the engine's full-load power, recomputed here from
 // the two public points (140 N*m at 4300 rpm, 75 kW at 5600 rpm) rather than read from Engine.
 TEST(VoltEr, OperatingLineIsNinetyPercentOfTheFullLoadCurve) {
-  const auto file = toml::parse_file(source_path("components/volt_er.toml"));
+  const auto file = toml::parse_file(source_path("libraries/vehicles/volt_er.toml"));
   const toml::table& line = *file["ERController"]["tables"]["w_line"].as_table();
   const double rpm = 2 * M_PI / 60, w_peak = 4300 * rpm, w_max = 5600 * rpm;
   const double k = (1 - 75e3 / w_max / 140) / std::pow(w_max / w_peak - 1, 2);

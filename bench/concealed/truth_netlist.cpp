@@ -18,7 +18,8 @@ std::string cycle_file(const std::string& cycle) {
 
 std::string variant_text(const std::string& base, const std::string& body) {
   // json_string's escapes are valid in a TOML basic string.
-  return "[model]\nbase = " + json_string(base) + "\n" + body;
+  // the concealed effects are lever diagnose's own (libraries/effects/)
+  return "[model]\nbase = " + json_string(base) + "\nlibrary = [\"effects\"]\n" + body;
 }
 
 std::string interval_text(double interval) { return "\n[settings]\ninterval = " + number_text(interval) + "\n"; }
