@@ -37,6 +37,7 @@ const std::vector<Example>& examples() {
        1,
        {"from inertia3: J*der(w) = a.tau + b.tau", "from idealGear: a.w = ratio*b.w (differentiated 1x)"}},
       {"SeriesResonance", 12, 0, {"from inductor1: v = L*der(i)", "from capacitor2: i = C*der(v)"}},
+      {"TwoMasses", 5, 0, {"from mass1: C*der(T) = port.Q", "from conduction: Q_flow = G*dT"}},
   };
   return all;
 }
@@ -58,8 +59,12 @@ void expect_inside_tube(const SignalTable& ref, const SignalTable& sim, const st
   ASSERT_GT(sim.rows(), 1u) << what;
   ASSERT_LE(sim.time().front(), ref.time().front()) << what << " starts after the reference";
   ASSERT_GE(sim.time().back(), ref.time().back()) << what << " stops before the reference";
-  // The netlists' output interval is the reference's, so no interpolation error should enter.
+  // The netlists' output interval is the reference's, so no interpolation error should enter. A
+  // reference with events also has rows at the event instants, off the grid: those are compared
+  // with the simulation interpolated.
+  const double interval = ref.time()[1] - ref.time()[0];
   for (double t : ref.time()) {
+    if (std::abs(t / interval - std::round(t / interval)) > 1e-6) continue;  // an event row
     const auto nearest = std::lower_bound(sim.time().begin(), sim.time().end(), t - 1e-12);
     ASSERT_TRUE(nearest != sim.time().end() && std::abs(*nearest - t) <= 1e-12)
         << what << " has no output at the reference time " << t;
@@ -143,7 +148,7 @@ TEST_P(MslExample, CliInspectListsEquationsWithProvenance) {
   std::istringstream in(run.out);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  const std::regex equation(R"(^  \[(explicit|residual|constraint)\] 0 = )");
+  const std::regex equation(R"(^  \[(explicit|residual|constraint|discrete)\] 0 = )");
   const std::regex provenance(R"(^      from \S.*: .*\[[^\]]+\.toml:[1-9]\d*\]$)");
   long equations = 0;
   for (std::size_t k = 0; k < lines.size(); ++k) {
