@@ -225,7 +225,9 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
   // after index reduction), and their kinks where a table or a limit bends (a loss map's grid
   // line, a torque clip) otherwise cost a step-size collapse each. UDDS on the Volt: 105,736
   // steps with them in the test, 23,455 without; every test's answer unchanged.
-  check(IDASetSuppressAlg(run.mem, SUNTRUE), "IDASetSuppressAlg");
+  // Without a state (a circuit of sources and ideal diodes) nothing would be tested at all and the
+  // steps would grow without bound over time-varying sources: the algebraic unknowns are then tested.
+  check(IDASetSuppressAlg(run.mem, ns > 0 ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
   // A step below 1e-12 of the horizon, or 10^5 steps between two outputs, means the solution is
   // escaping (a singularity, a chattering switch): fail with a report instead of crawling on.
   check(IDASetMaxNumSteps(run.mem, 100000), "IDASetMaxNumSteps");
