@@ -6,12 +6,14 @@
 #include <cmath>
 
 #include "core/graph.hpp"
+#include "core/number_text.hpp"
 
 namespace lever {
 namespace {
 
 constexpr int kMaxNewton = 50;
 constexpr double kTolerance = 1e-10;
+constexpr double kRoundingFloor = 1e-8;  // accepted only where no Newton step can decrease the residual
 
 // Columns of the initialization system: 0..n-1 are y'[i] for states (i < n_states) and y[i] for
 // algebraics; n + i is the value y[i] of state i (only unknown when released).
@@ -147,19 +149,29 @@ class InitSystem {
       // Damped: halve the step until the residual norm decreases.
       double lambda = 1.0;
       const std::vector<double> y0 = y, yp0 = yp;
+      bool descent = false;
       for (int halving = 0; halving < 20; ++halving, lambda *= 0.5) {
         y = y0;
         yp = yp0;
         for (std::size_t k = 0; k < size; ++k) value(unknown_cols_[k], y, yp) += lambda * step[k];
         evaluate(y, yp, f_trial);
-        if (f_trial.lpNorm<Eigen::Infinity>() < f.lpNorm<Eigen::Infinity>() || halving == 19) break;
+        descent = f_trial.lpNorm<Eigen::Infinity>() < f.lpNorm<Eigen::Infinity>();
+        if (descent || halving == 19) break;
+      }
+      // No step decreases a residual already at the rounding floor of large terms (an inductor's
+      // L*der(i) with der(i) ~ 1e7 A/s after a diode switches): the point is as consistent as
+      // floating point can make it.
+      if (!descent && f.lpNorm<Eigen::Infinity>() <= kRoundingFloor) {
+        y = y0;
+        yp = yp0;
+        return iteration + 1;
       }
       f = f_trial;
     }
     if (converged(f)) return kMaxNewton;
     Eigen::Index worst = 0;
     f.cwiseAbs().maxCoeff(&worst);
-    throw SolverError("initialization did not converge: the largest residual is " + std::to_string(f[worst]) +
+    throw SolverError("initialization did not converge: the largest residual is " + number_text(f[worst]) +
                       " in '" + equation_name(static_cast<int>(worst)) + "'");
   }
 

@@ -38,6 +38,7 @@ const std::vector<Example>& examples() {
        {"from inertia3: J*der(w) = a.tau + b.tau", "from idealGear: a.w = ratio*b.w (differentiated 1x)"}},
       {"SeriesResonance", 12, 0, {"from inductor1: v = L*der(i)", "from capacitor2: i = C*der(v)"}},
       {"TwoMasses", 5, 0, {"from mass1: C*der(T) = port.Q", "from conduction: Q_flow = G*dT"}},
+      {"Rectifier", 17, 1, {"from IdealDiode1: off = (s < 0)", "from Inductor2: v = L*der(i)"}},
       {"CharacteristicIdealDiodes", 10, 0, {"from Ideal: off = (s < 0)", "from With_Ron_Goff_Vknee: v = s*(if off then 1 else Ron) + Vknee"}},
   };
   return all;
