@@ -39,6 +39,8 @@ const std::vector<Example>& examples() {
       {"SeriesResonance", 12, 0, {"from inductor1: v = L*der(i)", "from capacitor2: i = C*der(v)"}},
       {"TwoMasses", 5, 0, {"from mass1: C*der(T) = port.Q", "from conduction: Q_flow = G*dT"}},
       {"Rectifier", 17, 1, {"from IdealDiode1: off = (s < 0)", "from Inductor2: v = L*der(i)"}},
+      {"Backlash", 6, 0, {"from elastoBacklash: tau_d = d*w_rel", "from springDamper: tau = c*(phi_rel - phi_rel0) + d*w_rel"}},
+      {"DCPM_Start", 9, 0, {"from dcpm.airGapDC: v = psi_e*w", "from dcpm.la: v = L*der(i)"}},
       {"CharacteristicIdealDiodes", 10, 0, {"from Ideal: off = (s < 0)", "from With_Ron_Goff_Vknee: v = s*(if off then 1 else Ron) + Vknee"}},
   };
   return all;

@@ -8,23 +8,13 @@
 #include "solvers/simulator.hpp"
 #include "tests/support/run_lever.hpp"
 #include "tests/support/signal_table.hpp"
+#include "tests/support/mode_check.hpp"
 #include "tests/support/tube.hpp"
 
 namespace lever {
 namespace {
 
-bool is_discrete_signal(const std::string& name) {
-  return name.find(".mode") != std::string::npos || name.find(".start") != std::string::npos;
-}
-
-// Times at which the reference signal changes value (the later row of each change).
-std::vector<double> switch_times(const test::SignalTable& ref, const std::string& name) {
-  std::vector<double> out;
-  const auto& v = ref.column(name);
-  for (std::size_t k = 1; k < v.size(); ++k)
-    if (v[k] != v[k - 1]) out.push_back(ref.time()[k]);
-  return out;
-}
+using test::is_discrete_signal;
 
 class CoupledClutches : public ::testing::Test {
  protected:
@@ -63,39 +53,14 @@ TEST_F(CoupledClutches, ContinuousSignalsStayInsideTheTube) {
 }
 
 TEST_F(CoupledClutches, ModesEqualTheReferenceAwayFromSwitches) {
-  for (std::size_t c = 1; c < ref_->names.size(); ++c) {
-    const std::string& name = ref_->names[c];
-    if (!is_discrete_signal(name)) continue;
-    ASSERT_TRUE(sim_->has(name)) << name;
-    const std::vector<double> switches = switch_times(*ref_, name);
-    const auto& ref_values = ref_->column(name);
-    const auto& sim_values = sim_->column(name);
-    for (std::size_t k = 0; k < ref_->rows(); ++k) {
-      const double t = ref_->time()[k];
-      const auto at = std::lower_bound(sim_->time().begin(), sim_->time().end(), t - 1e-9);
-      if (at == sim_->time().end() || std::abs(*at - t) > 1e-9) continue;  // an event row of the reference
-      const double simulated = sim_values[static_cast<std::size_t>(at - sim_->time().begin())];
-      if (simulated == ref_values[k]) continue;
-      const bool near_switch = std::any_of(switches.begin(), switches.end(),
-                                           [&](double s) { return std::abs(s - t) <= interval_ + 1e-12; });
-      EXPECT_TRUE(near_switch) << name << " = " << simulated << " but the reference has " << ref_values[k]
-                               << " at t = " << t << ", away from any reference switch";
-    }
-  }
+  test::expect_modes_equal_away_from_switches(*ref_, *sim_, interval_);
 }
 
 TEST_F(CoupledClutches, EveryReferenceSwitchHappens) {
   // Clutch 1 locks at 0.79 s, breaks away at 0.83 s, locks and breaks away again, then is
   // released at 1.25 s; clutch 2 engages at 0.4 s and locks at 0.71 s; clutch 3 at 0.9 / 1.14 s.
-  for (const std::string name : {"clutch1.mode", "clutch2.mode", "clutch3.mode"}) {
-    const std::vector<double> ref_switches = switch_times(*ref_, name);
-    const std::vector<double> sim_switches = switch_times(*sim_, name);
-    for (double s : ref_switches) {
-      const bool found = std::any_of(sim_switches.begin(), sim_switches.end(),
-                                     [&](double x) { return std::abs(x - s) <= 2 * interval_; });
-      EXPECT_TRUE(found) << name << " switches at " << s << " in the reference but not in lever";
-    }
-  }
+  for (const std::string name : {"clutch1.mode", "clutch2.mode", "clutch3.mode"})
+    test::expect_every_reference_switch(*ref_, *sim_, name, interval_);
   EXPECT_GT(stats_.events, 5);
 }
 
