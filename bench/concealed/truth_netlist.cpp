@@ -20,9 +20,11 @@ std::string truth_components_path() { return std::string(LEVER_SOURCE_DIR) + "/b
 
 std::string variant_text(const std::string& base, const std::string& body, const std::string& library) {
   // json_string's escapes are valid in a TOML basic string.
-  std::string model = "[model]\nbase = " + json_string(base) + "\n";
-  if (!library.empty()) model += "library = [" + json_string(library) + "]\n";
-  return model + body;
+  // the templates' own effects come from lever diagnose's library (libraries/effects/); the ones
+  // outside it from the truth components beside this file
+  std::string libraries = "\"effects\"";
+  if (!library.empty()) libraries += ", " + json_string(library);
+  return "[model]\nbase = " + json_string(base) + "\nlibrary = [" + libraries + "]\n" + body;
 }
 
 // rtol 1e-6, not the Volt's 1e-4: at 1e-4 the solver's own error is 0.06 % of a cycle's energy, a
