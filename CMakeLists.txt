@@ -33,6 +33,11 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/lever_paths.hpp CONTE
 #define LEVER_COMPONENTS_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/components\"
 #define LEVER_BINARY \"$<TARGET_FILE:lever>\"
 ")
+# The version `lever --version` prints and every JSON output records (core/version.hpp).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/lever_version.hpp CONTENT
+"#pragma once
+#define LEVER_VERSION \"${PROJECT_VERSION}\"
+")
 target_include_directories(lever_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(lever_core PUBLIC
   Eigen3::Eigen tomlplusplus::tomlplusplus

@@ -293,7 +293,7 @@ class Flattener {
       if (v != kNoVar) return sys_.pool.variable(v);
       throw InputError("unknown name '" + name + "' in an equation of " + type.name, SourceLoc{"", 0, column});
     };
-    ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(x)); };
+    ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(named_first_derivative(x, decl))); };
     ctx.initial = [&] { return sys_.pool.variable(sys_.initial_flag()); };
     ctx.resolve_pre = [&](const std::string& name, int column) -> ExprId {
       const VarId v = sys_.find(path + "." + name);
@@ -331,6 +331,31 @@ class Flattener {
       if (e.where().column > 0) where.column += e.where().column;
       throw InputError(std::string(e.what()) + " (in \"" + decl.text + "\")", where, path);
     }
+  }
+
+  // der(der(x)) as written: the inner der(x) becomes a variable of its own, defined by an equation,
+  // so that index reduction sees it as it sees v in "v = der(x)", "a = der(v)". Without that the
+  // second derivative of an algebraic x had no equation to come from.
+  VarId named_first_derivative(VarId x, const EquationDecl& decl) {
+    if (sys_.variables[x].derivative_of == kNoVar) return x;
+    if (auto it = derivative_names_.find(x); it != derivative_names_.end()) return it->second;
+    FlatVariable named;
+    // "a.der(x)": a name no declared variable can have, listed with the results as der(a.x) is not.
+    const std::string& base = sys_.variables[sys_.variables[x].derivative_of].name;
+    const std::size_t dot = base.rfind('.');
+    named.name = dot == std::string::npos ? "der(" + base + ")"
+                                          : base.substr(0, dot + 1) + "der(" + base.substr(dot + 1) + ")";
+    named.component = sys_.variables[x].component;
+    const std::string name = named.name;
+    const VarId v = sys_.add_variable(std::move(named));
+    FlatEquation eq;
+    eq.residual = sys_.pool.sub(sys_.pool.variable(v), sys_.pool.variable(x));
+    eq.component = sys_.variables[x].component;
+    eq.text = name + " = " + sys_.variables[x].name + " (for a second derivative)";
+    eq.where = decl.where;
+    sys_.equations.push_back(std::move(eq));
+    derivative_names_[x] = v;
+    return v;
   }
 
   // Each equation of a type is parsed once, however many instances the type has.
@@ -521,6 +546,7 @@ class Flattener {
   ComponentType root_type_;
   InstanceDecl root_instance_;
   std::vector<std::unique_ptr<ParameterScope>> scopes_;
+  std::map<VarId, VarId> derivative_names_;  // der(x) -> the variable standing for it in der(der(x))
   std::set<std::string> instances_;
   std::vector<Endpoint> endpoints_;
   std::vector<bool> connected_;

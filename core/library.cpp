@@ -186,7 +186,12 @@ ConnectionDecl read_one_connection(const std::string& name, const toml::node& no
   c.where = location(node, file);
   const toml::array* ends = node.as_array();
   if (!ends) throw InputError("a connection must be an array of port names like [\"r.p\", \"c.n\"]", c.where);
-  for (const toml::node& e : *ends) c.ends.push_back({read_string(e, file, "a connected port"), location(e, file)});
+  for (const toml::node& e : *ends) {
+    PortRefDecl end{read_string(e, file, "a connected port"), location(e, file)};
+    for (const PortRefDecl& earlier : c.ends)
+      if (earlier.path == end.path) throw InputError("port '" + end.path + "' is joined to itself", end.where);
+    c.ends.push_back(std::move(end));
+  }
   if (c.ends.size() < 2) throw InputError("a connection needs at least two ports", c.where);
   return c;
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/library.hpp"
+#include "core/number_checks.hpp"
 #include "core/netlist_variant.hpp"
 #include "core/summary.hpp"
 #include "core/toml_reader.hpp"
@@ -19,14 +20,19 @@ double read_number(const toml::node& node, const std::string& file, const std::s
 // `s` holds the values before this table: the defaults, or a variant's base's settings.
 Settings read_settings(const toml::table& t, const std::string& file, Settings s = {}) {
   expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol"});
-  if (auto v = t.get("start_time")) s.start_time = read_number(*v, file, "start_time");
-  if (auto v = t.get("stop_time")) s.stop_time = read_number(*v, file, "stop_time");
-  if (auto v = t.get("interval")) s.interval = read_number(*v, file, "interval");
-  if (auto v = t.get("rtol")) s.rtol = read_number(*v, file, "rtol");
-  if (auto v = t.get("atol")) s.atol = read_number(*v, file, "atol");
+  // Each key checked where it is written, so the message points at its line.
+  const auto read = [&](const char* key, double& into, NumberRange range) {
+    const toml::node* v = t.get(key);
+    if (!v) return;
+    into = read_number(*v, file, key);
+    if (!range_violation(into, range).empty()) throw InputError(range_message(key, into, range), location(*v, file));
+  };
+  read("start_time", s.start_time, NumberRange::Finite);
+  read("stop_time", s.stop_time, NumberRange::Finite);
+  read("interval", s.interval, NumberRange::NonNegative);
+  read("rtol", s.rtol, NumberRange::Positive);
+  read("atol", s.atol, NumberRange::NonNegative);
   if (!(s.stop_time > s.start_time)) throw InputError("stop_time must be after start_time", location(t, file));
-  if (s.interval < 0 || !(s.rtol > 0) || s.atol < 0)
-    throw InputError("interval and atol must be >= 0 and rtol > 0", location(t, file));
   return s;
 }
 
@@ -89,7 +95,11 @@ Netlist read_netlist_file(const std::string& path, std::vector<std::string>& ope
 
 Netlist read_netlist(const std::string& path) {
   std::vector<std::string> open_files;
-  return read_netlist_file(path, open_files);
+  Netlist net = read_netlist_file(path, open_files);
+  // An empty file would otherwise be a model with nothing in it, "ok" to check and simulate.
+  if (net.components.empty())
+    throw InputError("the netlist has no components (a [components.NAME] table with a type each)", SourceLoc{path});
+  return net;
 }
 
 }  // namespace lever

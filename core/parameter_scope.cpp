@@ -1,9 +1,11 @@
 #include "core/parameter_scope.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "core/lower.hpp"
+#include "core/number_text.hpp"
 #include "core/parser.hpp"
 #include "core/units.hpp"
 
@@ -76,6 +78,21 @@ std::string ParameterScope::text(const std::string& name, const SourceLoc& used_
 
 double ParameterScope::evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
                                 const std::string& owner) const {
+  const double result = evaluate_written(value, unit, what, owner);
+  // inf, nan, 1/0 or an overflowing product: a value no equation can use, refused where written.
+  if (!std::isfinite(result)) {
+    const std::string written_text = std::holds_alternative<std::string>(value.value)
+                                         ? " (" + std::get<std::string>(value.value) + ")"
+                                         : std::string();
+    throw InputError("the value of '" + what + "'" + written_text + " is " + number_text(result) +
+                         ", not a finite number",
+                     value.where, owner.empty() ? path_ : owner);
+  }
+  return result;
+}
+
+double ParameterScope::evaluate_written(const WrittenValue& value, const std::string& unit, const std::string& what,
+                                        const std::string& owner) const {
   if (const double* d = std::get_if<double>(&value.value)) return *d;
   if (const bool* b = std::get_if<bool>(&value.value)) return *b ? 1.0 : 0.0;
   const std::string& text = std::get<std::string>(value.value);

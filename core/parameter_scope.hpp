@@ -30,6 +30,9 @@ class ParameterScope {
   const std::string& path() const { return path_; }
 
  private:
+  // evaluate() without its check that the result is finite.
+  double evaluate_written(const WrittenValue& value, const std::string& unit, const std::string& what,
+                          const std::string& owner) const;
   const WrittenValue& written(const std::string& name, const ParameterScope** scope) const;
 
   const ComponentType& type_;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <optional>
 #include <span>
 
 #include "core/error.hpp"
@@ -131,12 +132,23 @@ Ast make_node(Ast::Kind kind, int column, std::vector<Ast> children = {}) {
   return ast;
 }
 
-Ast make_operator(Ast::Kind kind, const Token& token, Op op, std::vector<Ast> operands) {
+// The operands are moved in: a braced list would copy them, and copying the left operand of
+// every link of a chain made a sum of n terms cost n^2.
+Ast make_operator(Ast::Kind kind, const Token& token, Op op, Ast first, std::optional<Ast> second = {}) {
+  std::vector<Ast> operands;
+  operands.reserve(second ? 2 : 1);
+  operands.push_back(std::move(first));
+  if (second) operands.push_back(std::move(*second));
   Ast ast = make_node(kind, token.column, std::move(operands));
   ast.text = token.text;
   ast.op = op;
   return ast;
 }
+
+// How deeply parentheses, unary operators, calls and if-expressions may nest. The parser and the
+// passes over its tree recurse once per level; a bound keeps hostile input from overflowing the
+// stack, and no equation a person writes comes near it.
+constexpr int kMaxNesting = 500;
 
 // Recursive descent, one method per grammar rule (see parser.hpp).
 class Parser {
@@ -146,7 +158,10 @@ class Parser {
     current_ = lexer_.next();
   }
 
-  Ast expression() { return at("if") ? if_expression() : disjunction(); }
+  Ast expression() {
+    const Nesting level(*this);
+    return at("if") ? if_expression() : disjunction();
+  }
 
   bool at(std::string_view symbol) const {
     return current_.type == Token::Type::Symbol && current_.text == symbol;
@@ -177,6 +192,22 @@ class Parser {
   }
 
  private:
+  // One level deeper for as long as it lives.
+  class Nesting {
+   public:
+    explicit Nesting(Parser& parser) : parser_(parser) {
+      if (++parser_.nesting_ > kMaxNesting)
+        fail("the " + parser_.what_ + " nests more than " + std::to_string(kMaxNesting) + " levels deep",
+             parser_.current_.column);
+    }
+    ~Nesting() { --parser_.nesting_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+
+   private:
+    Parser& parser_;
+  };
+
   Ast if_expression() {
     const Token if_token = take();
     std::vector<Ast> parts;
@@ -198,7 +229,7 @@ class Parser {
     while (const OperatorSpelling* spelling = current_operator(ops)) {
       const Token op_token = take();
       Ast rhs = (this->*operand)();
-      lhs = make_operator(Ast::Kind::Binary, op_token, spelling->op, {std::move(lhs), std::move(rhs)});
+      lhs = make_operator(Ast::Kind::Binary, op_token, spelling->op, std::move(lhs), std::move(rhs));
     }
     return lhs;
   }
@@ -215,8 +246,9 @@ class Parser {
 
   Ast negation() {
     if (!at("not")) return relation();
+    const Nesting level(*this);
     const Token not_token = take();
-    return make_operator(Ast::Kind::Unary, not_token, Op::Not, {negation()});
+    return make_operator(Ast::Kind::Unary, not_token, Op::Not, negation());
   }
 
   // At most one relation: "a < b < c" is an error.
@@ -225,20 +257,22 @@ class Parser {
     const OperatorSpelling* spelling = current_operator(kRelations);
     if (!spelling) return lhs;
     const Token op_token = take();
-    return make_operator(Ast::Kind::Binary, op_token, spelling->op, {std::move(lhs), sum()});
+    Ast rhs = sum();
+    return make_operator(Ast::Kind::Binary, op_token, spelling->op, std::move(lhs), std::move(rhs));
   }
 
   Ast sum() { return left_associative(&Parser::product, kAdditive); }
   Ast product() { return left_associative(&Parser::unary, kMultiplicative); }
 
   Ast unary() {
+    const Nesting level(*this);
     if (at("+")) {
       take();
       return unary();
     }
     if (!at("-")) return power();
     const Token minus = take();
-    return make_operator(Ast::Kind::Unary, minus, Op::Neg, {unary()});
+    return make_operator(Ast::Kind::Unary, minus, Op::Neg, unary());
   }
 
   // The exponent is a unary, so 2^-1 works and 2^3^2 = 2^(3^2); -x^2 = -(x^2) follows from unary().
@@ -246,7 +280,8 @@ class Parser {
     Ast base = primary();
     if (!at("^")) return base;
     const Token caret = take();
-    return make_operator(Ast::Kind::Binary, caret, Op::Pow, {std::move(base), unary()});
+    Ast exponent = unary();
+    return make_operator(Ast::Kind::Binary, caret, Op::Pow, std::move(base), std::move(exponent));
   }
 
   Ast primary() {
@@ -339,6 +374,7 @@ class Parser {
   Lexer lexer_;
   std::string what_;
   Token current_;
+  int nesting_ = 0;
 };
 
 

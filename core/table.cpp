@@ -1,5 +1,6 @@
 // One-dimensional interpolation tables: validation, Akima-type node slopes, evaluation, CSV input.
 #include "core/table.hpp"
+#include "core/input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -191,6 +192,7 @@ double Table1D::evaluate(double x, int order) const {
 
 Table1D Table1D::from_csv(const std::string& path, const std::string& x_column, const std::string& y_column,
                           Interpolation interpolation, Extrapolation extrapolation) {
+  require_readable_file(path);
   std::ifstream file(path);
   if (!file) throw InputError("cannot open table file", SourceLoc{path, 0, 0});
 
@@ -215,14 +217,24 @@ Table1D Table1D::from_csv(const std::string& path, const std::string& x_column, 
 
   std::vector<double> x, y;
   int previous_line = 0;
+  int ended_at = 0;  // the first line where a chosen column is empty: the shorter column's end
   while (std::getline(file, line)) {
     ++line_number;
     if (is_skipped_line(line)) continue;
     split_cells(line, cells);
     const auto cell = [&](std::size_t index) { return index < cells.size() ? cells[index] : std::string_view{}; };
-    if (cell(x_index).empty() || cell(y_index).empty()) continue;  // gap in one of the chosen columns
-
     const SourceLoc here{path, line_number, 0};
+    if (cell(x_index).empty() || cell(y_index).empty()) {
+      if (ended_at == 0) ended_at = line_number;
+      continue;
+    }
+    // A column may end before the file does (tables of different lengths side by side), but an
+    // empty cell with values after it is a hole in the data, not something to interpolate over.
+    if (ended_at != 0)
+      throw InputError("columns '" + x_name + "' and '" + y_name + "': line " + std::to_string(ended_at) +
+                           " has an empty cell, but values follow it; fill it in or end the column there",
+                       here);
+
     const double x_value = parse_number(cell(x_index), x_name, here);
     const double y_value = parse_number(cell(y_index), y_name, here);
     if (!x.empty() && !(x_value > x.back())) {

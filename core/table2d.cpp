@@ -1,5 +1,6 @@
 // Two-dimensional tables: validation, bilinear evaluation with its partial derivatives, grid CSV input.
 #include "core/table2d.hpp"
+#include "core/input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -148,6 +149,7 @@ double Table2D::evaluate(double u1, double u2, int partial) const {
 }
 
 Table2D Table2D::from_grid_csv(const std::string& path, Extrapolation extrapolation) {
+  require_readable_file(path);
   std::ifstream file(path);
   if (!file) throw InputError("cannot open grid table file", SourceLoc{path, 0, 0});
 

@@ -1,4 +1,5 @@
 #include "core/toml_reader.hpp"
+#include "core/input_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 namespace lever {
 
 toml::table parse_toml_file(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open file", SourceLoc{path, 0, 0});
   std::stringstream text;

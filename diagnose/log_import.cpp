@@ -1,4 +1,5 @@
 #include "diagnose/log_import.hpp"
+#include "core/input_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -80,6 +81,7 @@ LogHeader read_log_header(std::istream& in, const std::string& path, const LogMa
 }
 
 std::ifstream open_log(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open the log", SourceLoc{path, 0, 0});
   return in;

@@ -1,4 +1,5 @@
 #include "diagnose/recording.hpp"
+#include "core/input_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -158,6 +159,7 @@ const RecordingColumn* Recording::find_context(const std::string& name) const {
 }
 
 Recording read_recording(const std::string& path) {
+  require_readable_file(path);
   std::ifstream in(path);
   if (!in) throw InputError("cannot open the recording", SourceLoc{path, 0, 0});
   Recording rec;

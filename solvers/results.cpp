@@ -202,6 +202,12 @@ void write_results(const Results& results, const std::string& path) {
   const std::string extension = std::filesystem::path(path).extension().string();
   if (lowercase(extension) == ".csv") return write_csv(results, path);
   if (lowercase(extension) == ".mat") return write_mat(results, path);
+  // Standard output and devices (/dev/null, a pipe) take CSV whatever their name.
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (path == "-" || (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+                      !std::filesystem::is_directory(status)))
+    return write_csv(results, path);
   if (extension.empty()) throw InputError("output file '" + path + "' has no extension (use .csv or .mat)");
   throw InputError("unknown output format '" + extension + "' (use .csv or .mat)");
 }

@@ -13,8 +13,10 @@
 #include <numeric>
 
 #include "solvers/events.hpp"
+#include "solvers/finite_results.hpp"
 #include "solvers/initializer.hpp"
 #include "solvers/klu_solver.hpp"
+#include "solvers/output_grid.hpp"
 
 namespace lever {
 namespace {
@@ -108,15 +110,6 @@ void add_counters(void* mem, SolverStats& stats) {
   }
 }
 
-std::vector<double> output_times(const SimulationOptions& o) {
-  const double interval = o.interval > 0 ? o.interval : (o.stop_time - o.start_time) / 500.0;
-  std::vector<double> times;
-  const auto count = static_cast<long>(std::floor((o.stop_time - o.start_time) / interval + 1e-9));
-  for (long k = 0; k <= count; ++k) times.push_back(o.start_time + static_cast<double>(k) * interval);
-  if (o.stop_time - times.back() > 1e-9 * interval) times.push_back(o.stop_time);
-  return times;
-}
-
 std::string failure_report(IdaRun& run, const DaeLayout& layout, const FlatSystem& sys, int flag) {
   double t = 0, h = 0;
   IDAGetCurrentTime(run.mem, &t);
@@ -151,6 +144,7 @@ std::string failure_report(IdaRun& run, const DaeLayout& layout, const FlatSyste
 
 Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
                  const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats) {
+  check_simulation_options(options, outputs.size());
   Results results;
   for (VarId v : outputs) {
     results.names.push_back(sys.variables[v].name);
@@ -171,7 +165,9 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
     events.started();
     events.iterate(options.start_time, init.y, full_yp, nullptr);
   }
+  const FiniteResults finite(sys, layout, outputs);
   sampler.evaluate(options.start_time, init.y.data(), full_yp.data(), row.data());
+  finite.check(options.start_time, init.y.data(), full_yp.data(), row);
   results.append_row(options.start_time, row);
   if (stats) {
     stats->initialization_iterations = init.newton_iterations;
@@ -190,6 +186,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
         events.iterate(times[k], none, none, nullptr);
       }
       sampler.evaluate(times[k], none.data(), none.data(), row.data());
+      finite.check(times[k], none.data(), none.data(), row);
       results.append_row(times[k], row);
     }
     if (stats) stats->events = events.events();
@@ -274,6 +271,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
     }
     if (flag < 0) throw SolverError(failure_report(run, layout, sys, flag));
     sampler.evaluate(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row.data());
+    finite.check(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row);
     results.append_row(times[k], row);
   }
   if (stats) {

@@ -2,6 +2,9 @@
 #include <iostream>
 
 #include "apps/lever/commands.hpp"
+#include "apps/lever/drive_modes.hpp"
+#include "apps/lever/plot_data.hpp"
+#include "apps/lever/plot_spec.hpp"
 #include "core/model.hpp"
 #include "core/name_list.hpp"
 #include "core/netlist.hpp"
@@ -35,6 +38,10 @@ std::function<int()> add_check(CLI::App& app) {
     } catch (const InputError& e) {
       throw explained(e, *model_path);
     }
+    // The sections other commands read, checked here too, so that a mistake in them is found by
+    // `check` and not by the first `inspect --mode` or `simulate --plot`.
+    read_drive_modes(*model_path, *model);
+    bind_plots(read_plot_specs(*model_path), *model);
     const DaeLayout& l = model->layout;
     const InitialValues init = initialize(*model->dae, model->system, l, model->netlist.settings.start_time);
     std::cout << "model " << model->system.model_name << ": ok\n"

@@ -130,6 +130,7 @@ void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
   fs::create_directories(args.report, error);
   if (error) throw InputError("--report: cannot create '" + args.report + "': " + error.message());
   const fs::path dir(args.report);
+  OutputBatch outputs;  // the report's files appear together or not at all
   std::string revised;
   if (d.verdict.effect != "none" && d.verdict.effect != "unexplained") {
     revised = (dir / "model_revised.toml").string();
@@ -144,6 +145,7 @@ void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
   write_file_atomically((dir / "diagnosis.json").string(), [&](std::ostream& out) { out << diagnose::diagnosis_json(d, revised); });
   write_file_atomically((dir / "report.html").string(),
                         [&](std::ostream& out) { out << diagnosis_report_html(d, args.model); });
+  outputs.commit();
   std::cout << "report: " << (dir / "diagnosis.json").string() << ", " << (dir / "report.html").string()
             << (revised.empty() ? "" : ", " + revised) << "\n";
 }
@@ -164,6 +166,11 @@ std::function<int()> add_diagnose(CLI::App& app) {
   cmd->add_option("--report", args->report, "directory for diagnosis.json, model_revised.toml and report.html");
   cmd->add_option("--seed", args->seed, "seed of the fits' extra starting points (default 1)");
   return [args]() {
+    // Before the fits, not after them: the report's directory must be (or be creatable as) writable.
+    if (!args->report.empty())
+      check_writable({{"--report", std::filesystem::is_directory(args->report)
+                                       ? (std::filesystem::path(args->report) / "diagnosis.json").string()
+                                       : args->report}});
     diagnose::DiagnoseRequest request{args->model, args->recordings, args->holdouts, args->seed, progress_bar(),
                                       args->map};
     if (!args->map.empty()) {

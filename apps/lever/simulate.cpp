@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "apps/lever/commands.hpp"
+#include "apps/lever/option_checks.hpp"
+#include "apps/lever/terminal_output.hpp"
 #include "apps/lever/plot_data.hpp"
 #include "apps/lever/plot_file.hpp"
 #include "apps/lever/summary_report.hpp"
@@ -111,11 +113,12 @@ std::function<int()> add_simulate(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Simulate a netlist and write its signals (CSV or MAT)");
   auto args = std::make_shared<SimulateArgs>();
   cmd->add_option("model", args->model, "netlist (.toml)")->required();
-  cmd->add_option("--stop-time", args->stop_time, "stop time [s] (default: the netlist's settings)");
-  cmd->add_option("--interval", args->interval, "output interval [s]");
-  cmd->add_option("--rtol", args->rtol, "relative tolerance");
+  cmd->add_option("--stop-time", args->stop_time, "stop time [s] (default: the netlist's settings)")
+      ->check(number_in(NumberRange::Finite));
+  cmd->add_option("--interval", args->interval, "output interval [s]")->check(number_in(NumberRange::Positive));
+  cmd->add_option("--rtol", args->rtol, "relative tolerance")->check(number_in(NumberRange::Positive));
   cmd->add_option("--set", args->sets, "parameter override inst.param=value (repeatable)");
-  cmd->add_option("--output,-o", args->output, "result file, .csv or .mat (default: CSV on standard output)");
+  cmd->add_option("--output,-o", args->output, "result file, .csv or .mat; - for CSV on standard output (default: standard output unless it is a terminal)");
   cmd->add_option("--signals", args->signals, "comma-separated signals to write (default: every named variable)");
   cmd->add_option("--linear-solver", args->linear_solver, "auto (dense LU for small systems, else KLU), dense or klu")
       ->check(CLI::IsMember({"auto", "dense", "klu"}));
@@ -130,6 +133,8 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("--plot", args->plot, "draw the netlist's [plots] into this file: .html (with the summary) or .svg");
   return [args]() {
     const auto start = std::chrono::steady_clock::now();
+    OutputBatch output_files;  // every file of the run appears at its end, or none does
+    check_writable({{"-o", args->output}, {"--summary-json", args->summary_json}, {"--plot", args->plot}});
     NetlistEdit edit;
     std::unique_ptr<LogCycle> log_cycle;
     if (!args->map.empty()) {
@@ -172,14 +177,16 @@ std::function<int()> add_simulate(CLI::App& app) {
                                            build_figures(plots, results, outputs, model->summary, summary),
                                            model->summary, summary});
     keep_first_signals(results, requested);
-    if (args->output.empty()) print_csv(results);
-    else write_results(results, args->output);
+    const bool csv_on_stdout = args->output.empty() && !results_to_terminal(results);
+    if (csv_on_stdout) print_csv(results);
+    else if (!args->output.empty()) write_results(results, args->output);
     // Standard output carries the CSV unless the results went to a file.
-    print_summary_table(args->output.empty() ? std::cerr : std::cout, model->summary, summary);
+    print_summary_table(csv_on_stdout || args->output == "-" ? std::cerr : std::cout, model->summary, summary);
     if (!args->summary_json.empty()) {
       const std::string json = summary_json(model->netlist.name, options.stop_time, model->summary, summary);
       write_file_atomically(args->summary_json, [&](std::ostream& out) { out << json; });
     }
+    output_files.commit();
     if (args->stats) {
       const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
       std::cerr << "solver " << stats.linear_solver << ", " << stats.size << " unknowns, " << stats.jacobian_nonzeros
