@@ -12,9 +12,7 @@ namespace lever {
 namespace {
 
 double read_number(const toml::node& node, const std::string& file, const std::string& what) {
-  if (auto i = node.as_integer()) return static_cast<double>(i->get());
-  if (auto f = node.as_floating_point()) return f->get();
-  throw InputError(what + " must be a number", location(node, file));
+  return read_finite_number(node, file, what);
 }
 
 // `s` holds the values before this table: the defaults, or a variant's base's settings.

@@ -1,6 +1,8 @@
 #include "core/toml_reader.hpp"
 #include "core/input_file.hpp"
+#include "core/number_text.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,15 +57,23 @@ std::string read_string(const toml::node& node, const std::string& file, const s
   throw InputError(what + " must be a string", location(node, file));
 }
 
+double read_finite_number(const toml::node& node, const std::string& file, const std::string& what) {
+  double value = 0;
+  if (auto i = node.as_integer()) value = static_cast<double>(i->get());
+  else if (auto f = node.as_floating_point()) value = f->get();
+  else throw InputError(what + " must be a number", location(node, file));
+  if (!std::isfinite(value)) throw InputError(what + " = " + number_text(value) + " is not a finite number", location(node, file));
+  return value;
+}
+
 std::vector<double> read_numbers(const toml::node& node, const std::string& file, const std::string& what) {
   const toml::array* array = node.as_array();
   if (!array) throw InputError(what + " must be an array of numbers", location(node, file));
   std::vector<double> out;
   out.reserve(array->size());
   for (const toml::node& element : *array) {
-    if (auto i = element.as_integer()) out.push_back(static_cast<double>(i->get()));
-    else if (auto f = element.as_floating_point()) out.push_back(f->get());
-    else throw InputError(what + " must contain only numbers", location(element, file));
+    if (!element.is_number()) throw InputError(what + " must contain only numbers", location(element, file));
+    out.push_back(read_finite_number(element, file, what));
   }
   return out;
 }

@@ -20,7 +20,10 @@ WrittenValue read_value(const toml::node& node, const std::string& file, const s
 // A string node (InputError naming `what` otherwise).
 std::string read_string(const toml::node& node, const std::string& file, const std::string& what);
 
-// An array of numbers.
+// A number (integer or float) that must be finite: nan and inf are InputErrors naming `what`.
+double read_finite_number(const toml::node& node, const std::string& file, const std::string& what);
+
+// An array of finite numbers.
 std::vector<double> read_numbers(const toml::node& node, const std::string& file, const std::string& what);
 
 // Rejects keys of `table` not in `allowed` ("unknown key 'x' in <what>; expected one of: ...").

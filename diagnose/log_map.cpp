@@ -1,5 +1,6 @@
 #include "diagnose/log_map.hpp"
 
+#include <cmath>
 #include <algorithm>
 
 #include "core/toml_reader.hpp"
@@ -8,9 +9,7 @@ namespace lever::diagnose {
 namespace {
 
 double read_number(const toml::node& node, const std::string& file, const std::string& what) {
-  if (auto i = node.as_integer()) return static_cast<double>(i->get());
-  if (auto f = node.as_floating_point()) return f->get();
-  throw InputError(what + " must be a number", location(node, file));
+  return read_finite_number(node, file, what);
 }
 
 // A true/false key of an entry, `fallback` when absent.
@@ -39,7 +38,7 @@ double read_time(const toml::node& node, const std::string& file, const std::str
   } else {
     seconds = read_number(node, file, what);
   }
-  if (!(seconds > 0.0)) throw InputError(what + " must be a time above 0", location(node, file));
+  if (!(seconds > 0.0) || !std::isfinite(seconds)) throw InputError(what + " must be a finite time above 0", location(node, file));
   return seconds;
 }
 

@@ -18,6 +18,7 @@ namespace lever::diagnose {
 namespace {
 
 constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxRecordingTime = 1e9;  // s
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -125,6 +126,11 @@ void read_rows(std::istream& in, int line_number, const RowLayout& layout, Recor
     const SourceLoc time_loc{path, line_number, int(layout.time.cell + 1)};
     const double t = read_cell(cells, layout.time, path, line_number);
     if (std::isnan(t)) throw InputError(time_label + ": the time is missing", time_loc);
+    // A recording's times become a run's output grid: a jump to 1e300 s is a broken file.
+    if (std::abs(t) > kMaxRecordingTime)
+      throw InputError(time_label + ": the time " + number_text(t) + " s is beyond " + number_text(kMaxRecordingTime) +
+                           " s (about 30 years)",
+                       time_loc);
     if (!rec.time.empty() && !(t > rec.time.back()))
       throw InputError(time_label + ": time must be strictly increasing, but " + number_text(t) +
                            (t == rec.time.back() ? " repeats" : " is less than") + " the time " +
@@ -142,6 +148,11 @@ void read_rows(std::istream& in, int line_number, const RowLayout& layout, Recor
   if (rec.time.size() < 2)
     throw InputError("the recording needs at least 2 rows, found " + std::to_string(rec.time.size()),
                      SourceLoc{path, line_number, 0});
+  // A column of nothing but empty cells and nan compares with nothing: an rmse of nan, not a finding.
+  for (const RecordingColumn& column : rec.columns)
+    if (std::none_of(column.values.begin(), column.values.end(), [](double v) { return std::isfinite(v); }))
+      throw InputError(column_label(rec, column) + " has no value in any row (every cell is empty or nan)",
+                       SourceLoc{path, rec.header_line, column.header_column});
 }
 
 }  // namespace table
