@@ -52,6 +52,10 @@ target_link_libraries(lever_diagnose PUBLIC lever_core)
 file(GLOB LEVER_APP_SOURCES CONFIGURE_DEPENDS apps/lever/*.cpp)
 add_executable(lever ${LEVER_APP_SOURCES})
 target_link_libraries(lever PRIVATE lever_core lever_diagnose)
+# build/lever.1 (man page) and build/lever.bash (completion), generated from --help
+add_custom_command(TARGET lever POST_BUILD
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cli_docs.sh $<TARGET_FILE:lever> ${CMAKE_CURRENT_BINARY_DIR}
+  VERBATIM)
 if(TARGET CLI11::CLI11)
   target_link_libraries(lever PRIVATE CLI11::CLI11)
 endif()
@@ -106,6 +110,13 @@ if(BUILD_TESTING)
             --out-dir ${LEVER_MOTOR_MAP_TEST_DIR} --check models/volt
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(motor_map_cli_reproduces_shipped_tables PROPERTIES FIXTURES_REQUIRED motor_map_cli_output)
+  # The sanitizer build (ASan + UBSan, clang) of lever and its fast tests, and 30 s of each fuzz
+  # target (scripts/sanitize.sh, in build-asan/). Alone, since it builds with every core.
+  find_program(LEVER_CLANGXX clang++)
+  if(LEVER_CLANGXX AND NOT LEVER_FUZZ)
+    add_test(NAME sanitizers_and_fuzz COMMAND bash scripts/sanitize.sh 30 WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(sanitizers_and_fuzz PROPERTIES TIMEOUT 3000 RUN_SERIAL TRUE)
+  endif()
 endif()
 
 option(LEVER_BENCH "Build the benchmarks under bench/" ON)
@@ -118,3 +129,14 @@ if(LEVER_BENCH AND benchmark_FOUND)
   endif()
 endif()
 
+
+# libFuzzer targets (fuzz/): configure with clang++ and -DLEVER_FUZZ=ON; scripts/sanitize.sh does,
+# with AddressSanitizer and UndefinedBehaviorSanitizer on the whole tree.
+option(LEVER_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)
+if(LEVER_FUZZ)
+  foreach(target expression units netlist library recording map log)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE lever_core lever_diagnose)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -155,12 +155,14 @@ void check_writable(const std::vector<OutputPath>& outputs) {
   namespace fs = std::filesystem;
   for (const OutputPath& o : outputs) {
     if (o.path.empty() || o.path == "-") continue;
-    const auto refuse = [&](const std::string& why) { return InputError(o.option + " '" + o.path + "': " + why); };
+    const auto refuse = [&](const std::string& why) {
+      return InputError(o.option + ": cannot write '" + o.path + "': " + why);
+    };
     std::error_code error;
     const fs::file_status status = fs::status(o.path, error);
     if (fs::is_directory(status)) throw refuse("is a directory");
     if (fs::exists(status)) {
-      if (::access(o.path.c_str(), W_OK) != 0) throw refuse(std::string("cannot write: ") + std::strerror(errno));
+      if (::access(o.path.c_str(), W_OK) != 0) throw refuse(std::strerror(errno));
       if (!fs::is_regular_file(status)) continue;  // a device or a pipe, written in place
     }
     const fs::path parent = fs::path(o.path).parent_path();
@@ -168,7 +170,7 @@ void check_writable(const std::vector<OutputPath>& outputs) {
     if (!fs::is_directory(directory, error)) throw refuse("directory '" + directory + "' does not exist");
     // The temporary is created beside the file, so the directory itself must be writable.
     if (::access(directory.c_str(), W_OK | X_OK) != 0)
-      throw refuse("cannot write in '" + directory + "': " + std::strerror(errno));
+      throw refuse("directory '" + directory + "': " + std::strerror(errno));
   }
 }
 

@@ -18,6 +18,12 @@ struct WrittenValue {
   std::string base_dir;  // directory of the file it was written in (relative paths resolve here)
 };
 
+// Modelica's min and max of a declaration, as written (numbers or expressions over parameters):
+// a parameter outside them is bad input, a variable leaving them during a run stops it.
+struct ValueRange {
+  std::optional<WrittenValue> min, max;
+};
+
 struct ParameterDecl {
   std::string name;
   std::optional<WrittenValue> default_value;  // none: must be set by the instance
@@ -25,6 +31,7 @@ struct ParameterDecl {
   bool is_string = false;                     // text parameter (file names, column names)
   std::string doc;
   SourceLoc where;
+  ValueRange range;
 };
 
 struct PortDecl {
@@ -43,6 +50,7 @@ struct VariableDecl {
   std::string unit;
   std::string doc;
   SourceLoc where;
+  ValueRange range;
 };
 
 struct EquationDecl {

@@ -10,6 +10,7 @@
 #include "core/expr.hpp"
 #include "core/table.hpp"
 #include "core/table2d.hpp"
+#include "core/value_range.hpp"
 
 namespace lever {
 
@@ -31,6 +32,17 @@ struct FlatVariable {
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
   bool input = false;            // set by the solver, not an unknown: pre(x), initial()
+  Bounds bounds;                 // min and max as declared: leaving them stops a run
+};
+
+// assert(condition, "message"[, warning]) of a component (core/assert_statement.hpp).
+struct FlatAssert {
+  ExprId condition;
+  std::string message;
+  bool warning = false;
+  std::string component;
+  std::string text;
+  SourceLoc where;
 };
 
 enum class EquationOrigin { Component, Connection, UnconnectedPort };
@@ -50,6 +62,7 @@ struct FlatSystem {
   ExprPool pool;
   std::vector<FlatVariable> variables;
   std::vector<FlatEquation> equations;
+  std::vector<FlatAssert> asserts;
   std::vector<std::unique_ptr<Table1D>> tables;
   std::vector<std::string> table_names;
   std::vector<std::unique_ptr<Table2D>> tables2;  // read by table2(); numbered apart from tables

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <set>
 
+#include "core/assert_statement.hpp"
+#include "core/close_names.hpp"
 #include "core/domains.hpp"
 #include "core/name_list.hpp"
 #include "core/lower.hpp"
@@ -117,13 +119,15 @@ class Flattener {
   }
 
   std::string suggestion(const std::string& name) const {
-    for (const auto& [known, type] : library_.types()) {
-      std::string a = known, b = name;
+    std::vector<std::string> known;
+    for (const auto& [type_name, type] : library_.types()) {
+      std::string a = type_name, b = name;
       std::transform(a.begin(), a.end(), a.begin(), ::tolower);
       std::transform(b.begin(), b.end(), b.begin(), ::tolower);
-      if (a == b) return " (did you mean '" + known + "'?)";
+      if (a == b) return " (did you mean '" + type_name + "'?)";
+      known.push_back(type_name);
     }
-    return "";
+    return did_you_mean(name, known);
   }
 
   TableRef owner_table(const WrittenValue& value, const std::map<std::string, TableRef>& owner_tables,
@@ -150,7 +154,7 @@ class Flattener {
                          value.where, path);
       std::vector<std::string> names;
       for (const auto& p : type.parameters) names.push_back(p.name);
-      throw InputError("unknown parameter '" + name + "' of " + type.name +
+      throw InputError("unknown parameter '" + name + "' of " + type.name + did_you_mean(name, names) +
                            (names.empty() ? " (it has no parameters)" : " (parameters: " + name_list(names, 40) + ")"),
                        value.where, path);
     }
@@ -208,6 +212,7 @@ class Flattener {
       var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
       var.start_given = true;
     }
+    var.bounds = scope.bounds(decl.range, decl.unit, decl.name);
   }
 
   void apply_start_overrides(const InstanceDecl& decl, const std::string& path, const ParameterScope& parent) {
@@ -316,6 +321,11 @@ class Flattener {
     ctx.resolve_table = [&](const std::string& name, int column) { return find_table(name, column, false); };
     ctx.resolve_table2 = [&](const std::string& name, int column) { return find_table(name, column, true); };
     try {
+      if (auto check = parse_assert(decl.text)) {
+        sys_.asserts.push_back({lower(check->condition, sys_.pool, ctx), check->message, check->warning, path,
+                                decl.text, decl.where});
+        return;
+      }
       FlatEquation eq;
       const EquationAst& ast = parsed(decl);
       eq.residual = lower_equation(ast, sys_.pool, ctx);
@@ -389,7 +399,7 @@ class Flattener {
       if (name.size() > inst.size() && name.compare(0, inst.size() + 1, inst + ".") == 0 &&
           name.find('.', inst.size() + 1) == std::string::npos)
         ports.push_back(name.substr(inst.size() + 1));
-    throw InputError("no port '" + end.path.substr(dot + 1) + "'" +
+    throw InputError("no port '" + end.path.substr(dot + 1) + "'" + did_you_mean(end.path.substr(dot + 1), ports) +
                          (ports.empty() ? "" : " (ports: " + name_list(ports, 40) + ")"),
                      end.where, inst);
   }
@@ -587,7 +597,9 @@ void set_parameter(Netlist& netlist, const std::string& assignment) {
     decl.parameters[param] = value;
     return;
   }
-  throw InputError("--set: no component '" + inst + "' in " + netlist.file);
+  std::vector<std::string> names;
+  for (const InstanceDecl& decl : netlist.components) names.push_back(decl.name);
+  throw InputError("--set: no component '" + inst + "' in " + netlist.file + did_you_mean(inst, names));
 }
 
 }  // namespace lever

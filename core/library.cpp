@@ -6,6 +6,7 @@
 
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
+#include "core/value_range.hpp"
 #include "lever_paths.hpp"
 
 namespace lever {
@@ -38,7 +39,8 @@ ParameterDecl read_parameter(const std::string& name, const toml::node& node, co
     p.is_string = std::holds_alternative<std::string>(p.default_value->value);
     return p;
   }
-  expect_keys(*t, file, "parameter '" + name + "'", {"default", "unit", "doc", "type"});
+  expect_keys(*t, file, "parameter '" + name + "'", {"default", "unit", "doc", "type", "min", "max"});
+  p.range = read_value_range(*t, file, name);
   if (auto d = t->get("default")) p.default_value = read_value(*d, file, "default of '" + name + "'");
   if (auto u = t->get("unit")) p.unit = read_declared_unit(*u, file, name);
   if (auto d = t->get("doc")) p.doc = read_string(*d, file, "doc of '" + name + "'");
@@ -56,7 +58,9 @@ VariableDecl read_variable(const std::string& name, const toml::node& node, cons
   v.name = name;
   v.where = location(node, file);
   const toml::table& t = as_table(node, file, "variable '" + name + "'");
-  expect_keys(t, file, "variable '" + name + "'", {"start", "unit", "doc", "fixed", "discrete", "prefer_state", "constraint"});
+  expect_keys(t, file, "variable '" + name + "'",
+              {"start", "unit", "doc", "fixed", "discrete", "prefer_state", "constraint", "min", "max"});
+  v.range = read_value_range(t, file, name);
   if (auto s = t.get("start")) v.start = read_value(*s, file, "start of '" + name + "'");
   if (auto u = t.get("unit")) v.unit = read_declared_unit(*u, file, name);
   if (auto d = t.get("doc")) v.doc = read_string(*d, file, "doc of '" + name + "'");

@@ -1,5 +1,6 @@
 #include "core/model.hpp"
 
+#include "core/close_names.hpp"
 #include "core/flatten.hpp"
 #include "core/netlist.hpp"
 
@@ -39,8 +40,12 @@ std::vector<VarId> Model::signals(const std::string& comma_separated) const {
     while (!name.empty() && name.back() == ' ') name.pop_back();
     if (!name.empty()) {
       const VarId v = system.find(name);
-      if (v == kNoVar || v >= layout.observable.size() || !layout.observable[v])
-        throw InputError("unknown signal '" + name + "' in --signals (see `lever inspect --variables`)");
+      if (v == kNoVar || v >= layout.observable.size() || !layout.observable[v]) {
+        std::vector<std::string> known;
+        for (VarId o : observable_variables()) known.push_back(system.variables[o].name);
+        throw InputError("unknown signal '" + name + "' in --signals" + did_you_mean(name, known) +
+                         " (see `lever inspect --variables`)");
+      }
       out.push_back(v);
     }
     start = end + 1;

@@ -57,6 +57,11 @@ double ParameterScope::number(const std::string& name, const SourceLoc& used_at)
   const WrittenValue& value = written(name, &scope);
   double result = scope->evaluate(value, decl->unit, name, path_);
   evaluating_[name] = false;
+  // A mass of -1 kg or an SOC0 of 1.5: bad input, at the value as written.
+  if (const std::string why = bounds_violation(result, bounds(decl->range, decl->unit, "min/max of " + name), false);
+      !why.empty())
+    throw InputError("parameter '" + name + "' = " + number_text(result) + " " + why + " (" + type_.name + ")",
+                     value.where, path_);
   numbers_[name] = result;
   return result;
 }
@@ -113,6 +118,19 @@ double ParameterScope::evaluate_written(const WrittenValue& value, const std::st
     if (e.where().column > 0 && where.column > 0) where.column += e.where().column;  // past the opening quote
     throw InputError(e.what(), where, owner.empty() ? path_ : owner);
   }
+}
+
+Bounds ParameterScope::bounds(const ValueRange& range, const std::string& unit, const std::string& what) const {
+  Bounds b;
+  if (range.min) {
+    b.min = evaluate(*range.min, unit, what);
+    b.min_where = range.min->where;
+  }
+  if (range.max) {
+    b.max = evaluate(*range.max, unit, what);
+    b.max_where = range.max->where;
+  }
+  return b;
 }
 
 std::string ParameterScope::expand(const std::string& text, const SourceLoc& where, std::string* base_dir) const {

@@ -9,6 +9,7 @@
 
 #include "core/declarations.hpp"
 #include "core/expr.hpp"
+#include "core/value_range.hpp"
 
 namespace lever {
 
@@ -25,6 +26,8 @@ class ParameterScope {
   // owner: the instance the value is for (messages name it); default this scope's.
   double evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
                   const std::string& owner = "") const;
+  // min and max evaluated in this scope (where the type declares them); -inf/+inf where absent.
+  Bounds bounds(const ValueRange& range, const std::string& unit, const std::string& what) const;
   // Expands ${param} references to text parameters; base_dir as for text() (last one expanded).
   std::string expand(const std::string& text, const SourceLoc& where, std::string* base_dir = nullptr) const;
   const std::string& path() const { return path_; }

@@ -231,9 +231,9 @@ Table1D Table1D::from_csv(const std::string& path, const std::string& x_column, 
     // A column may end before the file does (tables of different lengths side by side), but an
     // empty cell with values after it is a hole in the data, not something to interpolate over.
     if (ended_at != 0)
-      throw InputError("columns '" + x_name + "' and '" + y_name + "': line " + std::to_string(ended_at) +
-                           " has an empty cell, but values follow it; fill it in or end the column there",
-                       here);
+      throw InputError("columns '" + x_name + "' and '" + y_name + "': an empty cell, but values follow it on line " +
+                           std::to_string(line_number) + "; fill it in or end the column here",
+                       SourceLoc{path, ended_at, 0});
 
     const double x_value = parse_number(cell(x_index), x_name, here);
     const double y_value = parse_number(cell(y_index), y_name, here);

@@ -1,4 +1,5 @@
 #include "core/units.hpp"
+#include "core/close_names.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -288,7 +289,11 @@ class UnitParser {
            start);
     }
     const std::optional<Unit> unit = find_unit_symbol(token);
-    if (!unit) fail("unknown unit '" + std::string(token) + "'", start);
+    if (!unit) {
+      std::vector<std::string> known;
+      for (const Symbol& symbol : kSymbols) known.emplace_back(symbol.name);
+      fail("unknown unit '" + std::string(token) + "'" + did_you_mean(std::string(token), known), start);
+    }
     return *unit;
   }
 

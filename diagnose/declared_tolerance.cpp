@@ -5,7 +5,7 @@
 #include "core/netlist_variant.hpp"
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
-#include "diagnose/close_names.hpp"
+#include "core/close_names.hpp"
 
 namespace lever::diagnose {
 namespace {

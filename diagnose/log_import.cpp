@@ -7,7 +7,7 @@
 #include <set>
 
 #include "core/name_list.hpp"
-#include "diagnose/close_names.hpp"
+#include "core/close_names.hpp"
 
 namespace lever::diagnose {
 namespace {

@@ -38,7 +38,7 @@ double read_time(const toml::node& node, const std::string& file, const std::str
   } else {
     seconds = read_number(node, file, what);
   }
-  if (!(seconds > 0.0) || !std::isfinite(seconds)) throw InputError(what + " must be a finite time above 0", location(node, file));
+  if (!(seconds > 0.0) || !std::isfinite(seconds)) throw InputError(what + " must be a time above 0, and finite", location(node, file));
   return seconds;
 }
 

@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "core/name_list.hpp"
 #include "core/number_text.hpp"
-#include "diagnose/close_names.hpp"
+#include "core/close_names.hpp"
 
 namespace lever::diagnose {
 namespace {

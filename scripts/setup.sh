@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libsundials-dev libsuitesparse-dev
-          libtomlplusplus-dev libcli11-dev libmatio-dev libgtest-dev libbenchmark-dev)
+          libtomlplusplus-dev libcli11-dev libmatio-dev libgtest-dev libbenchmark-dev
+          clang libclang-rt-14-dev)  # clang: the sanitizer and fuzz build (scripts/sanitize.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,7 +13,7 @@
 #include <numeric>
 
 #include "solvers/events.hpp"
-#include "solvers/finite_results.hpp"
+#include "solvers/result_checks.hpp"
 #include "solvers/initializer.hpp"
 #include "solvers/klu_solver.hpp"
 #include "solvers/output_grid.hpp"
@@ -165,9 +165,9 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
     events.started();
     events.iterate(options.start_time, init.y, full_yp, nullptr);
   }
-  const FiniteResults finite(sys, layout, outputs);
+  ResultChecks checks(dae, sys, layout, outputs);
   sampler.evaluate(options.start_time, init.y.data(), full_yp.data(), row.data());
-  finite.check(options.start_time, init.y.data(), full_yp.data(), row);
+  checks.check(options.start_time, init.y.data(), full_yp.data(), row);
   results.append_row(options.start_time, row);
   if (stats) {
     stats->initialization_iterations = init.newton_iterations;
@@ -186,7 +186,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
         events.iterate(times[k], none, none, nullptr);
       }
       sampler.evaluate(times[k], none.data(), none.data(), row.data());
-      finite.check(times[k], none.data(), none.data(), row);
+      checks.check(times[k], none.data(), none.data(), row);
       results.append_row(times[k], row);
     }
     if (stats) stats->events = events.events();
@@ -271,7 +271,7 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
     }
     if (flag < 0) throw SolverError(failure_report(run, layout, sys, flag));
     sampler.evaluate(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row.data());
-    finite.check(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row);
+    checks.check(t_reached, N_VGetArrayPointer(run.y), N_VGetArrayPointer(run.yp), row);
     results.append_row(times[k], row);
   }
   if (stats) {

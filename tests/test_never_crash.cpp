@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -271,7 +273,7 @@ TEST(NeverLie, EmptyCellInsideACycleIsAnError) {
   const CliRun run = run_lever({"simulate", source_path("models/volt_ev.toml"), "--cycle", dir.file("cycle.csv"),
                                 "-o", dir.file("r.csv")});
   EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_PRED2(contains, run.err, dir.file("cycle.csv") + ":4");
+  EXPECT_PRED2(contains, run.err, dir.file("cycle.csv") + ":3");
   EXPECT_PRED2(contains, run.err, "empty cell");
 }
 
@@ -361,6 +363,126 @@ TEST(Outputs, SigtermLeavesNoFileAndNoTemporary) {
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "wait status " << status;
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"summary.fifo"});
+}
+
+}  // namespace
+}  // namespace lever::test
+
+namespace lever::test {
+namespace {
+
+// ---- bounds and asserts ----
+
+// A capacitor discharging through a resistor: v = 10 exp(-t/(RC)), RC = 1 s. A declared min of
+// 5 V is crossed at t = ln 2 s, so the run stops between the output times around it.
+TEST(Bounds, AVariableLeavingItsMinStopsTheRunAtThatTime) {
+  const ScratchDirectory dir;
+  const std::string library = "[Cap]\nparameters = { C = { unit = \"F\" } }\nports = { p = \"electrical\", n = \"electrical\" }\n"
+                              "variables = { v = { unit = \"V\", min = 5.0, start = 10.0, fixed = true } }\n"
+                              "equations = [\"v = p.v - n.v\", \"0 = p.i + n.i\", \"C*der(v) = p.i\"]\n";
+  write_text(dir.file("lib.toml"), library);
+  write_text(dir.file("net.toml"),
+             "[model]\nlibrary = [\"lib.toml\"]\n[settings]\nstop_time = 3.0\ninterval = 0.01\n"
+             "[components.c]\ntype = \"Cap\"\nC = 1.0\n[components.r]\ntype = \"Resistor\"\nR = 1.0\n"
+             "[components.g]\ntype = \"Ground\"\n[connections]\ntop = [\"c.p\", \"r.p\"]\nbottom = [\"c.n\", \"r.n\", \"g.p\"]\n");
+  const CliRun run = run_lever({"simulate", dir.file("net.toml"), "-o", dir.file("r.csv")});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_PRED2(contains, run.err, "c.v");
+  EXPECT_PRED2(contains, run.err, "below its min 5");
+  const std::string declared = where(dir.file("lib.toml"), library, "min = 5.0");
+  EXPECT_PRED2(contains, run.err, "(" + declared.substr(0, declared.size() - 1) + ")");
+  const double t = std::strtod(run.err.substr(run.err.find("t = ") + 4).c_str(), nullptr);
+  EXPECT_GT(t, std::log(2.0));
+  EXPECT_LE(t, std::log(2.0) + 0.01 + 1e-9);
+  EXPECT_FALSE(std::ifstream(dir.file("r.csv")).good());
+}
+
+TEST(Bounds, AParameterOutsideItsRangeIsBadInput) {
+  const ScratchDirectory dir;
+  const std::string text = "[components.w]\ntype = \"Inertia\"\nJ = -2.0\n";
+  write_text(dir.file("net.toml"), text);
+  const CliRun run = run_lever({"check", dir.file("net.toml")});
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_PRED2(contains, run.err, where(dir.file("net.toml"), text, "J = -2.0"));
+  EXPECT_PRED2(contains, run.err, "below its min 0");
+}
+
+// The Volt on US06 from an SOC of 2 %: the pack empties within the cycle. Before, the run went on
+// to an SOC of about -3.8; now it stops when the SOC leaves [0, 1].
+TEST(Bounds, TheVoltStopsWhenItsPackIsEmpty) {
+  const CliRun run = run_lever({"simulate", source_path("models/volt_ev.toml"), "--cycle", "us06", "--set",
+                                "battery.SOC_start=0.02", "-o", "/dev/null"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_PRED2(contains, run.err, "battery.SOC");
+  EXPECT_PRED2(contains, run.err, "below its min 0");
+}
+
+TEST(Asserts, AnErrorStopsTheRunAndAWarningDoesNot) {
+  const ScratchDirectory dir;
+  // x = t: the error assert fails once t > 1.5, the warning one once t > 0.5.
+  const OneComponent stop = one_component(dir, "x = {}", {"x = time"});
+  // TOML: the assert is written in single quotes so that its message can be in double quotes.
+  const std::string text = "[T]\nvariables = { x = {} }\nequations = [\"x = time\", 'assert(x < 1.5, \"x ran away\")']\n";
+  write_text(stop.library, text);
+  const CliRun run = run_lever({"simulate", stop.netlist, "-o", dir.file("r.csv")});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_PRED2(contains, run.err, "x ran away");
+  EXPECT_PRED2(contains, run.err, "t = 1.5");
+  const std::string at = where(stop.library, text, "assert(");
+  EXPECT_PRED2(contains, run.err, "(" + at.substr(0, at.size() - 1) + ")");
+
+  write_text(stop.library, "[T]\nvariables = { x = {} }\nequations = [\"x = time\", 'assert(x < 0.5, \"x past half\", warning)']\n");
+  const CliRun warned = run_lever({"simulate", stop.netlist, "-o", dir.file("r.csv")});
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_PRED2(contains, warned.err, "lever: warning: ");
+  EXPECT_PRED2(contains, warned.err, "x past half");
+  EXPECT_EQ(warned.err.find("lever: warning: "), warned.err.rfind("lever: warning: ")) << "a warning is printed once";
+}
+
+// ---- self-describing outputs, did you mean ----
+
+TEST(Provenance, SummaryJsonNamesVersionNetlistOverridesAndCycle) {
+  const ScratchDirectory dir;
+  const std::string netlist = source_path("models/volt_ev.toml");
+  const CliRun run = run_lever({"simulate", netlist, "--cycle", "udds", "--stop-time", "20", "--set",
+                                "battery.SOC_start=0.8", "-o", "/dev/null", "--summary-json", dir.file("s.json")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string json = read_file(dir.file("s.json"));
+  EXPECT_PRED2(contains, json, "\"schema\": \"lever.summary/1\"");
+  EXPECT_PRED2(contains, json, "\"lever_version\": \"");
+  EXPECT_PRED2(contains, json, "\"path\": \"" + netlist + "\"");
+  EXPECT_PRED2(contains, json, "\"overrides\": [\"battery.SOC_start=0.8\"]");
+  EXPECT_PRED2(contains, json, "{\"cycle\": \"udds\"}");
+  EXPECT_PRED2(contains, json, "\"created\": \"20");
+  // FNV-1a 64 of the netlist's bytes, computed here independently
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (unsigned char c : read_file(netlist)) hash = (hash ^ c) * 0x100000001b3ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  EXPECT_PRED2(contains, json, std::string("\"fnv1a64\": \"") + hex + "\"");
+}
+
+TEST(DidYouMean, TypesParametersPortsSignalsSetAndUnits) {
+  const ScratchDirectory dir;
+  const auto message = [&](const std::string& text, const std::vector<std::string>& extra = {}) {
+    write_text(dir.file("net.toml"), text);
+    std::vector<std::string> args{"simulate", dir.file("net.toml"), "-o", "/dev/null"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun run = run_lever(args);
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    return run.err;
+  };
+  const std::string ok = "[components.g]\ntype = \"Ground\"\n[components.r]\ntype = \"Resistor\"\nR = 1\n"
+                         "[connections]\na = [\"r.p\", \"g.p\"]\nb = [\"r.n\", \"g.p\"]\n";
+  EXPECT_PRED2(contains, message("[components.g]\ntype = \"Grund\"\n"), "did you mean 'Ground'");
+  std::string text = ok;
+  EXPECT_PRED2(contains, message(text.replace(text.find("R = 1"), 5, "Rr = 1")), "did you mean 'R'");
+  text = ok;
+  EXPECT_PRED2(contains, message(text.replace(text.find("r.n"), 3, "r.m")), "did you mean 'p' or 'n'");
+  text = ok;
+  EXPECT_PRED2(contains, message(text.replace(text.find("R = 1"), 5, "R = \"1 Ohmm\"")), "did you mean 'Ohm'");
+  EXPECT_PRED2(contains, message(ok, {"--signals", "r.vv"}), "did you mean 'r.v'");
+  EXPECT_PRED2(contains, message(ok, {"--set", "rr.R=2"}), "did you mean 'r'");
 }
 
 }  // namespace

@@ -251,22 +251,29 @@ constexpr const char* drive_cycle =
     " time , \"speed\" ,grade\n"
     "0, 0, 0.5\n"
     "# pause\n"
-    "1.5, 3, \n"
-    "2.5, , 1\n"
-    "4, -1e1, 2\r\n";
+    "1.5, -1e1, 0.75\n"
+    "2.5, 3, 1\n"
+    "4, , 2\r\n";
 
-TEST_F(Table1DCsv, ReadsNamedColumnsSkippingCommentsBlankLinesAndEmptyCells) {
+// A column may end before the file does (speed here); its table ends there.
+TEST_F(Table1DCsv, ReadsNamedColumnsSkippingCommentsBlankLinesAndTrailingEmptyCells) {
   const Table1D table = Table1D::from_csv(write(drive_cycle), "time", "speed");
-  EXPECT_EQ(table.xs(), (std::vector<double>{0.0, 1.5, 4.0}));
-  EXPECT_EQ(table.ys(), (std::vector<double>{0.0, 3.0, -10.0}));
-  EXPECT_DOUBLE_EQ(table.value(0.75), 1.5);
+  EXPECT_EQ(table.xs(), (std::vector<double>{0.0, 1.5, 2.5}));
+  EXPECT_EQ(table.ys(), (std::vector<double>{0.0, -10.0, 3.0}));
+  EXPECT_DOUBLE_EQ(table.value(0.75), -5.0);
+}
+
+// An empty cell with values after it is a hole, not something to interpolate over (issue 24).
+TEST_F(Table1DCsv, EmptyCellInsideAColumnNamesItsLine) {
+  const std::string path = write("t,v\n0,1\n1,\n2,3\n");
+  expect_csv_error(path, "t", "v", 3, "an empty cell, but values follow it on line 4");
 }
 
 TEST_F(Table1DCsv, ReadsColumnsByIndexAndKeepsTheRequestedKinds) {
   const Table1D table =
       Table1D::from_csv(write(drive_cycle), "0", "2", Interpolation::Smooth, Extrapolation::Linear);
-  EXPECT_EQ(table.xs(), (std::vector<double>{0.0, 2.5, 4.0}));
-  EXPECT_EQ(table.ys(), (std::vector<double>{0.5, 1.0, 2.0}));
+  EXPECT_EQ(table.xs(), (std::vector<double>{0.0, 1.5, 2.5, 4.0}));
+  EXPECT_EQ(table.ys(), (std::vector<double>{0.5, 0.75, 1.0, 2.0}));
   EXPECT_EQ(table.interpolation(), Interpolation::Smooth);
   EXPECT_EQ(table.extrapolation(), Extrapolation::Linear);
 }

@@ -11,6 +11,7 @@
 #include "apps/lever/diagnose_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "diagnose/diagnosis.hpp"
 #include "diagnose/diagnosis_json.hpp"
 #include "diagnose/log_import.hpp"
@@ -142,7 +143,12 @@ void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
                        " reads the true value plus the fitted offset; this variant only records it.");
     write_file_atomically(revised, [&](std::ostream& out) { out << diagnose::effect_variant_text(d.revised_edit, base, header); });
   }
-  write_file_atomically((dir / "diagnosis.json").string(), [&](std::ostream& out) { out << diagnose::diagnosis_json(d, revised); });
+  Provenance provenance{"lever.diagnosis/1", args.model, {}, {}};
+  for (const std::string& r : args.recordings) provenance.inputs.emplace_back("recording", r);
+  for (const std::string& h : args.holdouts) provenance.inputs.emplace_back("holdout", h);
+  if (!args.map.empty()) provenance.inputs.emplace_back("map", args.map);
+  write_file_atomically((dir / "diagnosis.json").string(),
+                        [&](std::ostream& out) { out << with_provenance(diagnose::diagnosis_json(d, revised), provenance); });
   write_file_atomically((dir / "report.html").string(),
                         [&](std::ostream& out) { out << diagnosis_report_html(d, args.model); });
   outputs.commit();

@@ -12,6 +12,7 @@
 #include "apps/lever/summary_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/drive_cycle.hpp"
+#include "core/provenance.hpp"
 #include "core/model.hpp"
 #include "diagnose/drive_from_recording.hpp"
 #include "diagnose/log_import.hpp"
@@ -107,6 +108,13 @@ class LogCycle {
   std::unique_ptr<diagnose::RecordingDrive> drive_;  // refers to recording_; removes its tables
 };
 
+Provenance run_provenance(const SimulateArgs& args) {
+  Provenance p{"lever.summary/1", args.model, args.sets, {}};
+  if (!args.cycle.empty()) p.inputs.emplace_back("cycle", args.cycle);
+  if (!args.map.empty()) p.inputs.emplace_back("map", args.map);
+  return p;
+}
+
 }  // namespace
 
 std::function<int()> add_simulate(CLI::App& app) {
@@ -183,7 +191,8 @@ std::function<int()> add_simulate(CLI::App& app) {
     // Standard output carries the CSV unless the results went to a file.
     print_summary_table(csv_on_stdout || args->output == "-" ? std::cerr : std::cout, model->summary, summary);
     if (!args->summary_json.empty()) {
-      const std::string json = summary_json(model->netlist.name, options.stop_time, model->summary, summary);
+      const std::string json = with_provenance(summary_json(model->netlist.name, options.stop_time, model->summary, summary),
+                                               run_provenance(*args));
       write_file_atomically(args->summary_json, [&](std::ostream& out) { out << json; });
     }
     output_files.commit();

@@ -3,10 +3,13 @@
 #include <string>
 #include <vector>
 
-namespace lever::diagnose {
+namespace lever {
 
 // Up to `max_names` of `known` within a small edit distance of `name` (closest first).
 std::vector<std::string> close_names(const std::string& name, const std::vector<std::string>& known,
                                      std::size_t max_names = 5);
 
-}  // namespace lever::diagnose
+// " (did you mean 'a' or 'b'?)" for the closest of `known`, or "" when none is close.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known);
+
+}  // namespace lever

@@ -1,9 +1,9 @@
-#include "diagnose/close_names.hpp"
+#include "core/close_names.hpp"
 
 #include <algorithm>
 #include <utility>
 
-namespace lever::diagnose {
+namespace lever {
 namespace {
 
 // Levenshtein distance, one row at a time.
@@ -37,4 +37,10 @@ std::vector<std::string> close_names(const std::string& name, const std::vector<
   return out;
 }
 
-}  // namespace lever::diagnose
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
+  const std::vector<std::string> close = close_names(name, known, 2);
+  if (close.empty()) return {};
+  return " (did you mean '" + close[0] + "'" + (close.size() > 1 ? " or '" + close[1] + "'" : std::string()) + "?)";
+}
+
+}  // namespace lever
