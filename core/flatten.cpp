@@ -5,6 +5,8 @@
 #include <numeric>
 #include <set>
 
+#include "core/assert_statement.hpp"
+#include "core/close_names.hpp"
 #include "core/domains.hpp"
 #include "core/name_list.hpp"
 #include "core/lower.hpp"
@@ -123,13 +125,15 @@ class Flattener {
   }
 
   std::string suggestion(const std::string& name) const {
-    for (const auto& [known, type] : library_.types()) {
-      std::string a = known, b = name;
+    std::vector<std::string> known;
+    for (const auto& [type_name, type] : library_.types()) {
+      std::string a = type_name, b = name;
       std::transform(a.begin(), a.end(), a.begin(), ::tolower);
       std::transform(b.begin(), b.end(), b.begin(), ::tolower);
-      if (a == b) return " (did you mean '" + known + "'?)";
+      if (a == b) return " (did you mean '" + type_name + "'?)";
+      known.push_back(type_name);
     }
-    return "";
+    return did_you_mean(name, known);
   }
 
   TableRef owner_table(const WrittenValue& value, const std::map<std::string, TableRef>& owner_tables,
@@ -156,7 +160,7 @@ class Flattener {
                          value.where, path);
       std::vector<std::string> names;
       for (const auto& p : type.parameters) names.push_back(p.name);
-      throw InputError("unknown parameter '" + name + "' of " + type.name +
+      throw InputError("unknown parameter '" + name + "' of " + type.name + did_you_mean(name, names) +
                            (names.empty() ? " (it has no parameters)" : " (parameters: " + name_list(names, 40) + ")"),
                        value.where, path);
     }
@@ -214,6 +218,7 @@ class Flattener {
       var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
       var.start_given = true;
     }
+    var.bounds = scope.bounds(decl.range, decl.unit, decl.name);
   }
 
   void apply_start_overrides(const InstanceDecl& decl, const std::string& path, const ParameterScope& parent) {
@@ -299,7 +304,7 @@ class Flattener {
       if (v != kNoVar) return sys_.pool.variable(v);
       throw InputError("unknown name '" + name + "' in an equation of " + type.name, SourceLoc{"", 0, column});
     };
-    ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(x)); };
+    ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(named_first_derivative(x, decl))); };
     ctx.initial = [&] { return sys_.pool.variable(sys_.initial_flag()); };
     ctx.resolve_pre = [&](const std::string& name, int column) -> ExprId {
       const VarId v = sys_.find(path + "." + name);
@@ -322,6 +327,11 @@ class Flattener {
     ctx.resolve_table = [&](const std::string& name, int column) { return find_table(name, column, false); };
     ctx.resolve_table2 = [&](const std::string& name, int column) { return find_table(name, column, true); };
     try {
+      if (auto check = parse_assert(decl.text)) {
+        sys_.asserts.push_back({lower(check->condition, sys_.pool, ctx), check->message, check->warning, path,
+                                decl.text, decl.where});
+        return;
+      }
       FlatEquation eq;
       const EquationAst& ast = parsed(decl);
       eq.residual = lower_equation(ast, sys_.pool, ctx);
@@ -337,6 +347,31 @@ class Flattener {
       if (e.where().column > 0) where.column += e.where().column;
       throw InputError(std::string(e.what()) + " (in \"" + decl.text + "\")", where, path);
     }
+  }
+
+  // der(der(x)) as written: the inner der(x) becomes a variable of its own, defined by an equation,
+  // so that index reduction sees it as it sees v in "v = der(x)", "a = der(v)". Without that the
+  // second derivative of an algebraic x had no equation to come from.
+  VarId named_first_derivative(VarId x, const EquationDecl& decl) {
+    if (sys_.variables[x].derivative_of == kNoVar) return x;
+    if (auto it = derivative_names_.find(x); it != derivative_names_.end()) return it->second;
+    FlatVariable named;
+    // "a.der(x)": a name no declared variable can have, listed with the results as der(a.x) is not.
+    const std::string& base = sys_.variables[sys_.variables[x].derivative_of].name;
+    const std::size_t dot = base.rfind('.');
+    named.name = dot == std::string::npos ? "der(" + base + ")"
+                                          : base.substr(0, dot + 1) + "der(" + base.substr(dot + 1) + ")";
+    named.component = sys_.variables[x].component;
+    const std::string name = named.name;
+    const VarId v = sys_.add_variable(std::move(named));
+    FlatEquation eq;
+    eq.residual = sys_.pool.sub(sys_.pool.variable(v), sys_.pool.variable(x));
+    eq.component = sys_.variables[x].component;
+    eq.text = name + " = " + sys_.variables[x].name + " (for a second derivative)";
+    eq.where = decl.where;
+    sys_.equations.push_back(std::move(eq));
+    derivative_names_[x] = v;
+    return v;
   }
 
   // Each equation of a type is parsed once, however many instances the type has.
@@ -370,7 +405,7 @@ class Flattener {
       if (name.size() > inst.size() && name.compare(0, inst.size() + 1, inst + ".") == 0 &&
           name.find('.', inst.size() + 1) == std::string::npos)
         ports.push_back(name.substr(inst.size() + 1));
-    throw InputError("no port '" + end.path.substr(dot + 1) + "'" +
+    throw InputError("no port '" + end.path.substr(dot + 1) + "'" + did_you_mean(end.path.substr(dot + 1), ports) +
                          (ports.empty() ? "" : " (ports: " + name_list(ports, 40) + ")"),
                      end.where, inst);
   }
@@ -532,6 +567,7 @@ class Flattener {
   ComponentType root_type_;
   InstanceDecl root_instance_;
   std::vector<std::unique_ptr<ParameterScope>> scopes_;
+  std::map<VarId, VarId> derivative_names_;  // der(x) -> the variable standing for it in der(der(x))
   std::set<std::string> instances_;
   std::vector<Endpoint> endpoints_;
   std::vector<bool> connected_;
@@ -581,7 +617,9 @@ void set_parameter(Netlist& netlist, const std::string& assignment) {
     decl.parameters[param] = value;
     return;
   }
-  throw InputError("--set: no component '" + inst + "' in " + netlist.file);
+  std::vector<std::string> names;
+  for (const InstanceDecl& decl : netlist.components) names.push_back(decl.name);
+  throw InputError("--set: no component '" + inst + "' in " + netlist.file + did_you_mean(inst, names));
 }
 
 }  // namespace lever

@@ -1,9 +1,11 @@
 #include "core/parameter_scope.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "core/lower.hpp"
+#include "core/number_text.hpp"
 #include "core/parser.hpp"
 #include "core/units.hpp"
 
@@ -55,6 +57,11 @@ double ParameterScope::number(const std::string& name, const SourceLoc& used_at)
   const WrittenValue& value = written(name, &scope);
   double result = scope->evaluate(value, decl->unit, name, path_);
   evaluating_[name] = false;
+  // A mass of -1 kg or an SOC0 of 1.5: bad input, at the value as written.
+  if (const std::string why = bounds_violation(result, bounds(decl->range, decl->unit, "min/max of " + name), false);
+      !why.empty())
+    throw InputError("parameter '" + name + "' = " + number_text(result) + " " + why + " (" + type_.name + ")",
+                     value.where, path_);
   numbers_[name] = result;
   return result;
 }
@@ -76,6 +83,21 @@ std::string ParameterScope::text(const std::string& name, const SourceLoc& used_
 
 double ParameterScope::evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
                                 const std::string& owner) const {
+  const double result = evaluate_written(value, unit, what, owner);
+  // inf, nan, 1/0 or an overflowing product: a value no equation can use, refused where written.
+  if (!std::isfinite(result)) {
+    const std::string written_text = std::holds_alternative<std::string>(value.value)
+                                         ? " (" + std::get<std::string>(value.value) + ")"
+                                         : std::string();
+    throw InputError("the value of '" + what + "'" + written_text + " is " + number_text(result) +
+                         ", not a finite number",
+                     value.where, owner.empty() ? path_ : owner);
+  }
+  return result;
+}
+
+double ParameterScope::evaluate_written(const WrittenValue& value, const std::string& unit, const std::string& what,
+                                        const std::string& owner) const {
   if (const double* d = std::get_if<double>(&value.value)) return *d;
   if (const bool* b = std::get_if<bool>(&value.value)) return *b ? 1.0 : 0.0;
   const std::string& text = std::get<std::string>(value.value);
@@ -96,6 +118,19 @@ double ParameterScope::evaluate(const WrittenValue& value, const std::string& un
     if (e.where().column > 0 && where.column > 0) where.column += e.where().column;  // past the opening quote
     throw InputError(e.what(), where, owner.empty() ? path_ : owner);
   }
+}
+
+Bounds ParameterScope::bounds(const ValueRange& range, const std::string& unit, const std::string& what) const {
+  Bounds b;
+  if (range.min) {
+    b.min = evaluate(*range.min, unit, what);
+    b.min_where = range.min->where;
+  }
+  if (range.max) {
+    b.max = evaluate(*range.max, unit, what);
+    b.max_where = range.max->where;
+  }
+  return b;
 }
 
 std::string ParameterScope::expand(const std::string& text, const SourceLoc& where, std::string* base_dir) const {

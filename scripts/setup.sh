@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libsundials-dev libsuitesparse-dev
           libtomlplusplus-dev libcli11-dev libmatio-dev libgtest-dev libbenchmark-dev
-          chromium)  # headless, for the charts' browser tests and `lever plot --png`
+          chromium clang libclang-rt-14-dev)  # chromium: the charts' browser tests and `lever plot --png`;
+                                               # clang: the sanitizer and fuzz build (scripts/sanitize.sh)
 command -v npm >/dev/null || packages+=(npm)  # browser libraries (web/package.json); a nodejs with npm will do
 missing=()
 for p in "${packages[@]}"; do

@@ -14,6 +14,7 @@
 #include "apps/lever/diagnose_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "diagnose/diagnosis.hpp"
 #include "diagnose/diagnosis_json.hpp"
 #include "diagnose/log_import.hpp"
@@ -176,6 +177,7 @@ void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
   fs::create_directories(args.report, error);
   if (error) throw InputError("--report: cannot create '" + args.report + "': " + error.message());
   const fs::path dir(args.report);
+  OutputBatch outputs;  // the report's files appear together or not at all
   std::string revised;
   if (d.verdict.effect != "none" && d.verdict.effect != "unexplained") {
     revised = (dir / "model_revised.toml").string();
@@ -187,9 +189,15 @@ void write_report(const DiagnoseArgs& args, const diagnose::Diagnosis& d) {
                        " reads the true value plus the fitted offset; this variant only records it.");
     write_file_atomically(revised, [&](std::ostream& out) { out << diagnose::effect_variant_text(d.revised_edit, base, header); });
   }
-  write_file_atomically((dir / "diagnosis.json").string(), [&](std::ostream& out) { out << diagnose::diagnosis_json(d, revised); });
+  Provenance provenance{"lever.diagnosis/1", args.model, {}, {}};
+  for (const std::string& r : args.recordings) provenance.inputs.emplace_back("recording", r);
+  for (const std::string& h : args.holdouts) provenance.inputs.emplace_back("holdout", h);
+  if (!args.map.empty()) provenance.inputs.emplace_back("map", args.map);
+  write_file_atomically((dir / "diagnosis.json").string(),
+                        [&](std::ostream& out) { out << with_provenance(diagnose::diagnosis_json(d, revised), provenance); });
   write_file_atomically((dir / "report.html").string(),
                         [&](std::ostream& out) { out << diagnosis_report_html(d, args.model); });
+  outputs.commit();
   std::cout << "report: " << (dir / "diagnosis.json").string() << ", " << (dir / "report.html").string()
             << (revised.empty() ? "" : ", " + revised) << "\n";
 }
@@ -210,6 +218,11 @@ std::function<int()> add_diagnose(CLI::App& app) {
   cmd->add_option("--report", args->report, "directory for diagnosis.json, model_revised.toml and report.html");
   cmd->add_option("--seed", args->seed, "seed of the fits' extra starting points (default 1)");
   return [args]() {
+    // Before the fits, not after them: the report's directory must be (or be creatable as) writable.
+    if (!args->report.empty())
+      check_writable({{"--report", std::filesystem::is_directory(args->report)
+                                       ? (std::filesystem::path(args->report) / "diagnosis.json").string()
+                                       : args->report}});
     diagnose::DiagnoseRequest request{args->model, args->recordings, args->holdouts, args->seed, progress_bar(),
                                       args->map};
     if (!args->map.empty()) {
