@@ -127,6 +127,7 @@ struct Settings {
   double interval = 0.0;  // 0: (stop - start) / 500
   double rtol = 1e-6;
   double atol = 0.0;      // 0: rtol * nominal scale of each variable
+  double max_step = 0.0;  // 0: no limit; else the largest step IDA may take [s]
 };
 
 // One entry of a netlist's [summary]: a named scalar result of a run (core/summary.hpp).

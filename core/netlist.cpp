@@ -18,15 +18,16 @@ double read_number(const toml::node& node, const std::string& file, const std::s
 
 // `s` holds the values before this table: the defaults, or a variant's base's settings.
 Settings read_settings(const toml::table& t, const std::string& file, Settings s = {}) {
-  expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol"});
+  expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol", "max_step"});
   if (auto v = t.get("start_time")) s.start_time = read_number(*v, file, "start_time");
   if (auto v = t.get("stop_time")) s.stop_time = read_number(*v, file, "stop_time");
   if (auto v = t.get("interval")) s.interval = read_number(*v, file, "interval");
   if (auto v = t.get("rtol")) s.rtol = read_number(*v, file, "rtol");
   if (auto v = t.get("atol")) s.atol = read_number(*v, file, "atol");
+  if (auto v = t.get("max_step")) s.max_step = read_number(*v, file, "max_step");
   if (!(s.stop_time > s.start_time)) throw InputError("stop_time must be after start_time", location(t, file));
-  if (s.interval < 0 || !(s.rtol > 0) || s.atol < 0)
-    throw InputError("interval and atol must be >= 0 and rtol > 0", location(t, file));
+  if (s.interval < 0 || !(s.rtol > 0) || s.atol < 0 || s.max_step < 0)
+    throw InputError("interval, atol and max_step must be >= 0 and rtol > 0", location(t, file));
   return s;
 }
 

@@ -231,6 +231,9 @@ Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layou
   // A step below 1e-12 of the horizon, or 10^5 steps between two outputs, means the solution is
   // escaping (a singularity, a chattering switch): fail with a report instead of crawling on.
   check(IDASetMaxNumSteps(run.mem, 100000), "IDASetMaxNumSteps");
+  // Algebraic unknowns are outside the error test: while every state rests (a gear or clutch
+  // stuck), the steps may grow past a time-varying torque's breakaway; a netlist bounds them.
+  if (options.max_step > 0) check(IDASetMaxStep(run.mem, options.max_step), "IDASetMaxStep");
   check(IDASetMinStep(run.mem, 1e-12 * (options.stop_time - options.start_time)), "IDASetMinStep");
   if (run.dense) {
     run.matrix = SUNDenseMatrix(len, len, run.ctx);

@@ -19,6 +19,7 @@ struct SimulationOptions {
   double interval = 0.0;  // 0: (stop - start) / 500
   double rtol = 1e-6;
   double atol = 0.0;      // 0: rtol * max(1, |start value|) per variable
+  double max_step = 0.0;  // 0: no limit
   LinearSolver linear_solver = LinearSolver::Automatic;  // Automatic: dense up to kDenseLimit unknowns
 };
 
@@ -30,6 +31,7 @@ inline SimulationOptions options_from(const Settings& s) {
   o.interval = s.interval;
   o.rtol = s.rtol;
   o.atol = s.atol;
+  o.max_step = s.max_step;
   return o;
 }
 

@@ -157,6 +157,7 @@ std::function<int()> add_simulate(CLI::App& app) {
     const Settings& s = model->netlist.settings;
     SimulationOptions options{s.start_time, args->stop_time.value_or(s.stop_time), args->interval.value_or(s.interval),
                               args->rtol.value_or(s.rtol), s.atol};
+    options.max_step = s.max_step;
     if (args->linear_solver == "dense") options.linear_solver = LinearSolver::Dense;
     if (args->linear_solver == "klu") options.linear_solver = LinearSolver::Klu;
     if (!(options.stop_time > options.start_time)) throw InputError("--stop-time must be after the start time");
