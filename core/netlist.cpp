@@ -17,7 +17,7 @@ double read_number(const toml::node& node, const std::string& file, const std::s
 
 // `s` holds the values before this table: the defaults, or a variant's base's settings.
 Settings read_settings(const toml::table& t, const std::string& file, Settings s = {}) {
-  expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol"});
+  expect_keys(t, file, "[settings]", {"start_time", "stop_time", "interval", "rtol", "atol", "max_step"});
   // Each key checked where it is written, so the message points at its line.
   const auto read = [&](const char* key, double& into, NumberRange range) {
     const toml::node* v = t.get(key);
@@ -30,6 +30,7 @@ Settings read_settings(const toml::table& t, const std::string& file, Settings s
   read("interval", s.interval, NumberRange::NonNegative);
   read("rtol", s.rtol, NumberRange::Positive);
   read("atol", s.atol, NumberRange::NonNegative);
+  read("max_step", s.max_step, NumberRange::NonNegative);
   if (!(s.stop_time > s.start_time)) throw InputError("stop_time must be after start_time", location(t, file));
   return s;
 }
