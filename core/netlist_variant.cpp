@@ -65,7 +65,10 @@ InstanceDecl* find_instance(Netlist& net, const std::string& name) {
 // Drops the instances and every connection end naming them; a net left with fewer than two ends goes too.
 void remove_instances(const std::vector<std::pair<std::string, SourceLoc>>& names, const BaseRef& base, Netlist& net,
                       VariantEdit& edit) {
-  for (const auto& [name, where] : names) {
+  for (const auto& entry : names) {
+    // Not a structured binding: clang before 16 cannot capture one in the lambda below.
+    const std::string& name = entry.first;
+    const SourceLoc& where = entry.second;
     if (std::find(edit.removed.begin(), edit.removed.end(), name) != edit.removed.end())
       throw InputError("remove lists '" + name + "' twice", where, name);
     auto it = std::find_if(net.components.begin(), net.components.end(), [&](const InstanceDecl& i) { return i.name == name; });

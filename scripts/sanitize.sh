@@ -16,7 +16,7 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
       -DLEVER_FUZZ=ON -DLEVER_BENCH=OFF "${launcher[@]}" >/dev/null
 targets=(expression units netlist library recording map log)
-cmake --build "$build" -j "$(nproc)" --target lever lever_tests "${targets[@]/#/fuzz_}"
+cmake --build "$build" -j "${LEVER_JOBS:-$(nproc)}" --target lever lever_tests "${targets[@]/#/fuzz_}"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The fast tests: parsing, units, tables, expressions, structure, the bad-input and never-crash

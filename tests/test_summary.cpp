@@ -126,7 +126,12 @@ TEST(Summary, WithoutASummaryTheJsonHasOnlyTheRun) {
                                       "--summary-json", dir.file("s.json")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out, "");
-  EXPECT_EQ(read_file(dir.file("s.json")), "{\n  \"model\": \"RcDischarge\",\n  \"stop_time\": 3\n}\n");
+  // The provenance fields first (docs/output-schemas.md), then the run's own: nothing else.
+  const std::string json = read_file(dir.file("s.json"));
+  EXPECT_EQ(json.rfind("{\n  \"schema\": \"lever.summary/1\",", 0), 0u) << json;
+  const std::string run_fields = "\n  \"model\": \"RcDischarge\",\n  \"stop_time\": 3\n}\n";
+  EXPECT_EQ(json.substr(json.size() - run_fields.size()), run_fields) << json;
+  EXPECT_EQ(json.find("\"units\""), std::string::npos) << json;
 }
 
 // --- bad input ---
