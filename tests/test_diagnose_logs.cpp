@@ -498,7 +498,7 @@ TEST(DiagnoseLogs, ARegenerationPowerCapIsFoundByProbing) {
   // the torque cap is the truth's, the motor's own limit at the axle: left as written
   EXPECT_DOUBLE_EQ(json_number(json, {"verdict", "parameters", "tau_abs"}), 250 * 9.665) << run.out;
   // and nothing else stands in for a cap half fitted (a loss level, with the torque cap probed first)
-  EXPECT_NE(run.out.find("after 1 effect:"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("with regen_limit in the model:"), std::string::npos) << run.out;
 }
 
 }  // namespace
