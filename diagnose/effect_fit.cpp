@@ -330,6 +330,21 @@ std::optional<EffectFit> fit_from_probes(const FitSetup& setup, const Candidate&
   // bracketed by golden sections between that probe's neighbours (a cap's residual has a kink
   // where it starts to bind, which differences across it would misjudge). A torque cap moved
   // first regardless would stand in for a power cap, and the power cap could not take it back.
+  // Beside a cap that binds already, a cap that binds nowhere is first probed at three points
+  // only; the full probing follows only where one of them lowers the residual by more than the
+  // screen. Probed in full on every case, it doubled a null case's time and moved nothing.
+  const bool beside_binding = std::any_of(others.begin(), others.end(), [&](int j) { return candidate.parameters[j].cap; });
+  if (beside_binding) {
+    // the reference is the binding cap's own linear step with the unbound one as written: a probe
+    // must add to what that step already explains
+    best_cost = box_least_squares(setup.baseline.r, other_columns, other_lo, other_hi).cost;
+    bool promising = false;
+    std::vector<double> values;
+    for (int cap : caps)
+      for (double fraction : {0.3, 0.6, 0.9})
+        promising = promising || probe(cap, best_values, fraction, &values) < best_cost - screen;
+    if (!promising) return std::nullopt;
+  }
   std::vector<int> moved;
   while (moved.size() < caps.size()) {
     Probed best{-1, 0.0, best_cost - screen, {}};
