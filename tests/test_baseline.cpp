@@ -150,10 +150,12 @@ TEST(Baseline, CommandLineWritesTheReport) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("battery.i"), std::string::npos) << run.out;
   const std::string json = lever::test::read_file(dir.file("report/diagnosis.json"));
-  for (const char* part : {"\"baseline\"", "\"cli.csv\"", "\"signals\"", "\"body.v\": {\"rmse\": ",
-                           "\"battery_energy_error_pct\": "})
+  // keyed by the recording's path as given (two trip.csv in two folders stay two)
+  for (const std::string& part : {std::string("\"baseline\""), "\"" + recording + "\"", std::string("\"signals\""),
+                                  std::string("\"body.v\": {\"rmse\": "), std::string("\"battery_energy_error_pct\": ")})
     EXPECT_NE(json.find(part), std::string::npos) << part << " in\n" << json;
-  EXPECT_EQ(json.find("cycle.v_target"), std::string::npos) << "the drive is no measurement";
+  // the drive is no measurement: listed among the recording's drives, never as a signal compared
+  EXPECT_EQ(json.substr(0, json.find("\"recordings\"")).find("cycle.v_target"), std::string::npos);
 }
 
 }  // namespace

@@ -132,8 +132,9 @@ TEST(Mismatch, CommandLineWritesTheMismatch) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("mismatch: battery.i: simulation below the measurement"), std::string::npos) << run.out;
   const std::string json = lever::test::read_file(dir.file("report/diagnosis.json"));
-  for (const char* part : {"\"baseline\"", "\"mismatch\": {", "\"signals\": [\"battery.i\"]", "\"time_windows\": [[",
-                           "\"regions\": [{\"bin\": \"0-20 km/h\"", "\"component\": \"\"", "\"evidence\": \"cli.csv: battery.i"})
+  for (const std::string& part : {std::string("\"baseline\""), std::string("\"mismatch\": {"), std::string("\"signals\": [\"battery.i\"]"),
+                                  std::string("\"time_windows\": [["), std::string("\"regions\": [{\"bin\": \"0-20 km/h\""),
+                                  std::string("\"component\": \"\""), "\"evidence\": \"" + recording + ": battery.i"})
     EXPECT_NE(json.find(part), std::string::npos) << part << " in\n" << json;
 }
 
