@@ -294,7 +294,8 @@ TEST(DiagnoseLogs, AHeaterIsFoundWhenASummerLogIsFittedBesideTheWinterOne) {
   const std::size_t verdicts = json.find("\"verdicts\": [");
   ASSERT_NE(verdicts, std::string::npos);
   const std::string found = json.substr(verdicts, json.find("\"energy_J\"", verdicts) - verdicts);
-  EXPECT_EQ(found.find("constant_load"), std::string::npos) << found;
+  // no constant load among the effects found (the verdict's "why" may name it as a runner-up)
+  EXPECT_EQ(found.find("{\"effect\": \"constant_load\""), std::string::npos) << found;
   EXPECT_NE(run.out.find("No held-out recording confirms it."), std::string::npos) << run.out;
 }
 
