@@ -359,9 +359,9 @@ TEST(DiagnoseLogs, AHillTheModelLacksShowsInTheTorqueAndNotInThePack) {
   const auto run = diagnose_i3(dir, {"--recording", hilly.log, "--holdout", flat.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
-  const double hill_torque = json_number(json, {"baseline", "hilly.csv", "signals", "motor.tau", "rmse"});
+  const double hill_torque = json_number(json, {"baseline", hilly.log, "signals", "motor.tau", "rmse"});
   const double flat_torque = json_number(json, {"holdout", "before", "nrmse", "motor.tau"});
-  EXPECT_LT(std::abs(json_number(json, {"baseline", "hilly.csv", "battery_energy_error_pct"})), 0.2) << run.out;
+  EXPECT_LT(std::abs(json_number(json, {"baseline", hilly.log, "battery_energy_error_pct"})), 0.2) << run.out;
   EXPECT_GT(hill_torque, 5.0) << run.out;  // 30 m over 500 m of road: about 4 % grade, 20 N*m at the motor
   EXPECT_LT(flat_torque, 0.01) << run.out;
   EXPECT_NE(run.out.find("grade_profile"), std::string::npos) << run.out;
@@ -421,7 +421,7 @@ TEST(DiagnoseLogs, ATorqueThatMayNotDriveTheShaftLeavesTheModelWhole) {
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
   // split, the same log's pack energy is within 0.2 % (AHillTheModelLacksShowsInTheTorqueAndNotInThePack)
-  EXPECT_GT(json_number(json, {"baseline", "hilly.csv", "battery_energy_error_pct"}), 2.0) << run.out;
+  EXPECT_GT(json_number(json, {"baseline", hilly.log, "battery_energy_error_pct"}), 2.0) << run.out;
 }
 
 // Where the recorded torque is missing (a gap, an excluded defect), the shaft takes the model's
@@ -434,7 +434,7 @@ TEST(DiagnoseLogs, AGapInTheRecordedTorqueIsBridgedByTheModelsCommand) {
   const auto run = diagnose_i3(dir, {"--recording", log.log});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const std::string json = read_file(dir.file("out/diagnosis.json"));
-  EXPECT_LT(std::abs(json_number(json, {"baseline", "gap.csv", "battery_energy_error_pct"})), 0.1) << run.out;
+  EXPECT_LT(std::abs(json_number(json, {"baseline", log.log, "battery_energy_error_pct"})), 0.1) << run.out;
   EXPECT_NE(json.find("\"verdicts\": []"), std::string::npos) << run.out;  // and no effect is invented for it
 }
 
