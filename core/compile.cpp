@@ -1,5 +1,7 @@
 #include "core/compile.hpp"
 
+#include "core/error.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -42,14 +44,21 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
     inputs_.push_back(r.var);
     crossings.push_back(r.crossing);
   }
+  parameter_offset_ = inputs_.size();
+  for (std::size_t i = 0; i < sys_.parameters.size(); ++i) {
+    if (sys_.parameters[i].derived) continue;
+    parameter_index_.push_back(i);
+    inputs_.push_back(sys_.parameters[i].var);
+  }
   packed_.assign(inputs_.size(), 0.0);
+  for (std::size_t k = 0; k < parameter_index_.size(); ++k) packed_[parameter_offset_ + k] = parameter(k).value;
   const auto tables = sys_.table_pointers();
   const auto tables2 = sys_.table2_pointers();
 
-  residual_tape_ = std::make_unique<Tape>(pool, inputs_, residuals, tables, tables2);
-  crossing_tape_ = std::make_unique<Tape>(pool, inputs_, crossings, tables, tables2);
-  update_tape_ = std::make_unique<Tape>(pool, inputs_, updates, tables, tables2);
-  slope_tape_ = std::make_unique<Tape>(pool, inputs_, slopes, tables, tables2);
+  residual_tape_ = std::make_unique<Tape>(pool, inputs_, residuals, tables, tables2, parameter_offset_);
+  crossing_tape_ = std::make_unique<Tape>(pool, inputs_, crossings, tables, tables2, parameter_offset_);
+  update_tape_ = std::make_unique<Tape>(pool, inputs_, updates, tables, tables2, parameter_offset_);
+  slope_tape_ = std::make_unique<Tape>(pool, inputs_, slopes, tables, tables2, parameter_offset_);
 
   // Jacobian entries dF_i/dy_j + cj*dF_i/dy'_j, sorted into compressed columns.
   std::vector<ExprId> partial_exprs;
@@ -70,14 +79,15 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
     jac_exprs.push_back(expr);
   }
   for (std::size_t c = 0; c < n_; ++c) pattern_.col_start[c + 1] += pattern_.col_start[c];
-  jacobian_tape_ = std::make_unique<Tape>(pool, inputs_, jac_exprs, tables, tables2);
-  residual_jac_tape_ = std::make_unique<Tape>(pool, inputs_, partial_exprs, tables, tables2);
+  jacobian_tape_ = std::make_unique<Tape>(pool, inputs_, jac_exprs, tables, tables2, parameter_offset_);
+  residual_jac_tape_ = std::make_unique<Tape>(pool, inputs_, partial_exprs, tables, tables2, parameter_offset_);
 
   constraint_count_ = constraints.size();
-  constraint_tape_ = std::make_unique<Tape>(pool, inputs_, constraints, tables, tables2);
+  constraint_tape_ = std::make_unique<Tape>(pool, inputs_, constraints, tables, tables2, parameter_offset_);
   std::vector<ExprId> constraint_partials;
   constraint_entries_ = partials(constraints, constraint_partials);
-  constraint_jac_tape_ = std::make_unique<Tape>(pool, inputs_, constraint_partials, tables, tables2);
+  constraint_jac_tape_ = std::make_unique<Tape>(pool, inputs_, constraint_partials, tables, tables2, parameter_offset_);
+  bind_parameters();
 }
 
 // Every relation (a < b, ...) is replaced by an input holding its value since the last event, and
@@ -202,6 +212,27 @@ std::span<const double> CompiledDae::relation_state() const {
 }
 void CompiledDae::set_initial(bool initial) { packed_[initial_slot_] = initial ? 1.0 : 0.0; }
 
+std::size_t CompiledDae::find_parameter(const std::string& name) const {
+  for (std::size_t k = 0; k < parameter_index_.size(); ++k)
+    if (parameter(k).name == name) return k;
+  return static_cast<std::size_t>(-1);
+}
+
+void CompiledDae::set_parameter(std::size_t k, double value) {
+  const FlatParameter& p = parameter(k);
+  if (!p.tunable)
+    throw InputError("parameter '" + p.name + "' is structural (" + p.structural_reason + "): changing it needs a rebuild");
+  packed_[parameter_offset_ + k] = value;
+  bind_parameters();
+}
+
+void CompiledDae::bind_parameters() {
+  for (Tape* tape : {residual_tape_.get(), jacobian_tape_.get(), constraint_tape_.get(), constraint_jac_tape_.get(),
+                     residual_jac_tape_.get(), crossing_tape_.get(), update_tape_.get(), slope_tape_.get()})
+    tape->bind(packed_.data());
+  ++parameter_epoch_;
+}
+
 void CompiledDae::crossings(double t, const double* y, const double* yp, double* g) const {
   if (!relations_.empty()) crossing_tape_->evaluate(t, pack(y, yp, 0.0), g);
 }
@@ -252,12 +283,20 @@ CompiledDae::Outputs CompiledDae::outputs(const std::vector<VarId>& vars) const 
   std::vector<ExprId> exprs;
   exprs.reserve(vars.size());
   for (VarId v : vars) exprs.push_back(frozen_value_of_[v]);
-  out.tape_ = std::make_unique<Tape>(sys_.pool, inputs_, exprs, sys_.table_pointers(), sys_.table2_pointers());
+  out.tape_ = std::make_unique<Tape>(sys_.pool, inputs_, exprs, sys_.table_pointers(), sys_.table2_pointers(),
+                                     parameter_offset_);
+  out.tape_->bind(packed_.data());
+  out.bound_epoch_ = parameter_epoch_;
   return out;
 }
 
 void CompiledDae::Outputs::evaluate(double t, const double* y, const double* yp, double* out) const {
-  tape_->evaluate(t, dae_->pack(y, yp, 0.0), out);
+  const double* in = dae_->pack(y, yp, 0.0);
+  if (bound_epoch_ != dae_->parameter_epoch_) {
+    tape_->bind(in);
+    bound_epoch_ = dae_->parameter_epoch_;
+  }
+  tape_->evaluate(t, in, out);
 }
 
 }  // namespace lever

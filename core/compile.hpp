@@ -1,6 +1,7 @@
 // Compilation: the analysed DAE as evaluation tapes for the residual, its sparse Jacobian
 // (analytic, dF/dy + cj*dF/dy'), the initialization constraints and the named outputs.
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <unordered_map>
@@ -59,8 +60,19 @@ class CompiledDae {
     const CompiledDae* dae_ = nullptr;
     std::unique_ptr<Tape> tape_;
     std::size_t count_ = 0;
+    mutable std::uint64_t bound_epoch_ = 0;  // the parameters' epoch its tape was bound at
   };
   Outputs outputs(const std::vector<VarId>& vars) const;
+
+  // --- parameters ---
+  // The free parameters (FlatSystem::parameters that are not derived), in declaration order: every
+  // tape reads them, so a new value takes effect without a rebuild. Setting a structural one is
+  // refused (its value was folded in).
+  std::size_t parameter_count() const { return parameter_index_.size(); }
+  const FlatParameter& parameter(std::size_t k) const { return sys_.parameters[parameter_index_[k]]; }
+  std::size_t find_parameter(const std::string& name) const;  // npos if no free parameter has that name
+  double parameter_value(std::size_t k) const { return packed_[parameter_offset_ + k]; }
+  void set_parameter(std::size_t k, double value);
 
   // --- hybrid behaviour ---
   // The event state every evaluation reads: discrete variables (layout order), their pre()
@@ -98,6 +110,8 @@ class CompiledDae {
   const double* pack(const double* y, const double* yp, double cj) const;
   std::vector<Entry> partials(const std::vector<ExprId>& exprs, std::vector<ExprId>& out);
   std::vector<ExprId> freeze(const std::vector<ExprId>& exprs);
+  void bind_parameters();  // every tape recomputes what depends on parameters alone
+  std::uint64_t parameter_epoch_ = 0;  // counts bind_parameters()
 
   struct Relation {
     Op op;
@@ -113,7 +127,8 @@ class CompiledDae {
   std::vector<Relation> relations_;
   std::unordered_map<ExprId, std::size_t> relation_of_node_;
   std::vector<ExprId> frozen_value_of_;
-  std::size_t event_state_offset_ = 0, initial_slot_ = 0;
+  std::size_t event_state_offset_ = 0, initial_slot_ = 0, parameter_offset_ = 0;
+  std::vector<std::size_t> parameter_index_;  // free parameter k -> index in sys_.parameters
 
   FlatSystem& sys_;
   const DaeLayout& layout_;

@@ -2,6 +2,7 @@
 #pragma once
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -30,7 +31,28 @@ struct FlatVariable {
   std::string doc;               // kept for constraint forces only (messages and listings)
   VarId pre = kNoVar;            // pre(this), if used
   VarId pre_of = kNoVar;         // for pre(x): x
-  bool input = false;            // set by the solver, not an unknown: pre(x), initial()
+  bool input = false;            // set by the solver, not an unknown: pre(x), initial(), parameters
+  int parameter = -1;            // a declared parameter's tape input: its index in FlatSystem::parameters
+};
+
+// A declared parameter of an instance. A free one (its value written as a number or a quantity)
+// is a tape input, so a compiled model runs with a new value without being rebuilt; a derived one
+// (written as an expression over other parameters, "2*R", or handed down by a composite, "m")
+// follows the parameters it reads. A parameter the model's structure depends on (a start value,
+// a branch chosen by its value, a zero that removes a term) is structural: its value is folded
+// in as a constant, and changing it needs a rebuild (Modelica's Evaluate=true, MTK's tunable=false).
+struct FlatParameter {
+  std::string name;  // "battery.capacity"
+  std::string unit;  // declared unit (coherent SI), "" = dimensionless
+  std::string doc;
+  SourceLoc where;   // where its value was written
+  VarId var = kNoVar;  // free: its tape input
+  ExprId value_expr = 0;  // derived: its value over other parameters' variables
+  double value = 0.0;
+  std::optional<double> min, max;  // declared range, if any
+  bool derived = false;
+  bool tunable = true;
+  std::string structural_reason;  // why it is not tunable
 };
 
 enum class EquationOrigin { Component, Connection, UnconnectedPort };
@@ -57,6 +79,20 @@ struct FlatSystem {
   std::vector<std::string> components;  // leaf instance paths
   std::unordered_map<std::string, SourceLoc> instance_where;  // every instance path -> its declaration
   std::unordered_map<std::string, VarId> by_name;
+  std::vector<FlatParameter> parameters;  // in the order flattening first reads them
+
+  // A parameter of value `value` (an expression over parameter variables): a free parameter (a new
+  // input variable) when value is a constant, otherwise a derived one. Returns the expression
+  // that stands for it in equations.
+  ExprId declare_parameter(const std::string& name, const std::string& unit, const std::string& doc,
+                           const SourceLoc& where, ExprId value);
+  // e evaluated at the parameters' values (e reads parameter variables only).
+  double parameter_value(ExprId e) const;
+  // Every free parameter e reads becomes structural, for `reason` (the first reason is kept).
+  void mark_structural(ExprId e, const std::string& reason);
+  bool is_parameter(VarId v) const { return variables[v].parameter >= 0; }
+  // The expression for der(x): the derivative variable, or zero for a parameter.
+  ExprId derivative_expression(VarId x);
 
   VarId add_variable(FlatVariable v);
   VarId find(const std::string& name) const {

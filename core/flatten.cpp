@@ -9,6 +9,7 @@
 #include "core/name_list.hpp"
 #include "core/lower.hpp"
 #include "core/parameter_scope.hpp"
+#include "core/parameter_structure.hpp"
 #include "core/parser.hpp"
 #include "core/units.hpp"
 
@@ -64,12 +65,13 @@ class Flattener {
     root_type_.name = "netlist";
     root_type_.file = net.file;
     root_instance_.name = net.name;
-    ParameterScope root_scope(root_type_, root_instance_, "", nullptr, sys_.pool);
+    ParameterScope root_scope(root_type_, root_instance_, "", nullptr, sys_.pool, &sys_);
     sys_.variables.reserve(16 * net.components.size());  // a typical component has a dozen or so
     sys_.by_name.reserve(16 * net.components.size());
     instantiate_children(net.components, net.connections, "", nullptr, root_scope, {}, 0);
     emit_connection_equations();
     check_grounds();
+    fold_structural_parameters(sys_);
   }
 
  private:
@@ -92,7 +94,7 @@ class Flattener {
     if (!instances_.insert(path).second) throw InputError("duplicate instance '" + path + "'", decl.where, path);
     sys_.instance_where[path] = decl.where;
     check_overrides(*type, decl, path);
-    scopes_.push_back(std::make_unique<ParameterScope>(*type, decl, path, &parent, sys_.pool));
+    scopes_.push_back(std::make_unique<ParameterScope>(*type, decl, path, &parent, sys_.pool, &sys_));
     const ParameterScope& scope = *scopes_.back();
 
     for (const PortDecl& port : type->ports) add_port(*type, port, path, !type->components.empty());
@@ -205,8 +207,10 @@ class Flattener {
     var.constraint = decl.constraint;
     if (decl.constraint) var.doc = decl.doc;
     if (decl.start) {
-      var.start = scope.evaluate(*decl.start, decl.unit, decl.name);
-      var.start_given = true;
+      // Evaluated before writing: the parameters it reads may add variables (and move `var`).
+      const double start = scope.evaluate(*decl.start, decl.unit, decl.name);
+      sys_.variables[v].start = start;
+      sys_.variables[v].start_given = true;
     }
   }
 
@@ -214,12 +218,13 @@ class Flattener {
     for (const auto& [name, start] : decl.starts) {
       const VarId v = sys_.find(path + "." + name);
       if (v == kNoVar) throw InputError("'" + decl.type + "' has no variable '" + name + "'", start.where, path);
-      FlatVariable& var = sys_.variables[v];
       if (start.start) {
-        var.start = parent.evaluate(*start.start, var.unit, name, path);
-        var.start_given = true;
+        // Evaluated before writing: the parameters it reads may add variables.
+        const double value = parent.evaluate(*start.start, sys_.variables[v].unit, name, path);
+        sys_.variables[v].start = value;
+        sys_.variables[v].start_given = true;
       }
-      if (start.fixed) var.fixed = *start.fixed;
+      if (start.fixed) sys_.variables[v].fixed = *start.fixed;
     }
   }
 
@@ -288,12 +293,12 @@ class Flattener {
                     const ParameterScope& scope, const std::map<std::string, TableRef>& tables) {
     LowerContext ctx;
     ctx.resolve_name = [&](const std::string& name, int column) -> ExprId {
-      if (scope.has(name)) return sys_.pool.constant(scope.number(name, decl.where));
+      if (scope.has(name)) return scope.node(name, decl.where);
       const VarId v = sys_.find(path + "." + name);
       if (v != kNoVar) return sys_.pool.variable(v);
       throw InputError("unknown name '" + name + "' in an equation of " + type.name, SourceLoc{"", 0, column});
     };
-    ctx.der_of = [&](VarId x) { return sys_.pool.variable(sys_.derivative(x)); };
+    ctx.der_of = [&](VarId x) { return sys_.derivative_expression(x); };
     ctx.initial = [&] { return sys_.pool.variable(sys_.initial_flag()); };
     ctx.resolve_pre = [&](const std::string& name, int column) -> ExprId {
       const VarId v = sys_.find(path + "." + name);
@@ -499,7 +504,8 @@ class Flattener {
     std::set<int> grounded;
     for (const FlatEquation& eq : sys_.equations) {
       if (eq.origin != EquationOrigin::Component) continue;
-      const std::vector<VarId> vars = sys_.pool.variables(eq.residual);
+      std::vector<VarId> vars = sys_.pool.variables(eq.residual);
+      std::erase_if(vars, [&](VarId v) { return sys_.is_parameter(v); });  // p.v = V0 fixes p.v too
       if (vars.size() == 1 && net_of_potential.count(vars[0]))
         grounded.insert(circuits.find(circuit_of_net[net_of_potential[vars[0]]]));
     }

@@ -29,8 +29,8 @@ bool written_as_quantity(const std::string& text) {
 }  // namespace
 
 ParameterScope::ParameterScope(const ComponentType& type, const InstanceDecl& instance, const std::string& path,
-                               const ParameterScope* parent, ExprPool& pool)
-    : type_(type), instance_(instance), path_(path), parent_(parent), pool_(pool) {}
+                               const ParameterScope* parent, ExprPool& pool, FlatSystem* system)
+    : type_(type), instance_(instance), path_(path), parent_(parent), pool_(pool), system_(system) {}
 
 const WrittenValue& ParameterScope::written(const std::string& name, const ParameterScope** scope) const {
   if (auto it = instance_.parameters.find(name); it != instance_.parameters.end()) {
@@ -45,18 +45,26 @@ const WrittenValue& ParameterScope::written(const std::string& name, const Param
   return *decl->default_value;
 }
 
-double ParameterScope::number(const std::string& name, const SourceLoc& used_at) const {
-  if (auto it = numbers_.find(name); it != numbers_.end()) return it->second;
+ExprId ParameterScope::node(const std::string& name, const SourceLoc& used_at) const {
+  if (auto it = nodes_.find(name); it != nodes_.end()) return it->second;
   const ParameterDecl* decl = type_.find_parameter(name);
   if (decl->is_string) throw InputError("parameter '" + name + "' is text, not a number", used_at, path_);
   if (evaluating_[name]) throw InputError("parameter '" + name + "' depends on itself", used_at, path_);
   evaluating_[name] = true;
   const ParameterScope* scope = nullptr;
   const WrittenValue& value = written(name, &scope);
-  double result = scope->evaluate(value, decl->unit, name, path_);
+  ExprId result = scope->value_node(value, decl->unit, name, path_);
+  if (system_) result = system_->declare_parameter(path_ + "." + name, decl->unit, decl->doc, value.where, result);
   evaluating_[name] = false;
-  numbers_[name] = result;
+  nodes_[name] = result;
   return result;
+}
+
+double ParameterScope::number(const std::string& name, const SourceLoc& used_at, const std::string& reason) const {
+  const ExprId e = node(name, used_at);
+  if (!system_) return pool_.node(e).value;
+  system_->mark_structural(e, reason.empty() ? "read as a number when the model is built" : reason);
+  return system_->parameter_value(e);
 }
 
 std::string ParameterScope::text(const std::string& name, const SourceLoc& used_at, std::string* base_dir) const {
@@ -76,21 +84,35 @@ std::string ParameterScope::text(const std::string& name, const SourceLoc& used_
 
 double ParameterScope::evaluate(const WrittenValue& value, const std::string& unit, const std::string& what,
                                 const std::string& owner) const {
-  if (const double* d = std::get_if<double>(&value.value)) return *d;
-  if (const bool* b = std::get_if<bool>(&value.value)) return *b ? 1.0 : 0.0;
+  const ExprId e = value_node(value, unit, what, owner);
+  if (!system_) return pool_.node(e).value;
+  const std::string& instance = owner.empty() ? path_ : owner;
+  system_->mark_structural(e, "sets the start value of " + (instance.empty() ? what : instance + "." + what));
+  return system_->parameter_value(e);
+}
+
+ExprId ParameterScope::value_node(const WrittenValue& value, const std::string& unit, const std::string& what,
+                                  const std::string& owner) const {
+  if (const double* d = std::get_if<double>(&value.value)) return pool_.constant(*d);
+  if (const bool* b = std::get_if<bool>(&value.value)) return pool_.constant(*b ? 1.0 : 0.0);
   const std::string& text = std::get<std::string>(value.value);
   try {
-    if (looks_like_quantity(text) || written_as_quantity(text)) return convert_quantity(text, parse_unit(unit), what);
+    if (looks_like_quantity(text) || written_as_quantity(text))
+      return pool_.constant(convert_quantity(text, parse_unit(unit), what));
     Ast ast = parse_expression(text);
     LowerContext ctx;
     ctx.resolve_name = [&](const std::string& name, int column) -> ExprId {
-      if (has(name)) return pool_.constant(number(name, value.where));
+      if (has(name)) return node(name, value.where);
       throw InputError("unknown parameter '" + name + "' in the value of '" + what + "'",
                        SourceLoc{"", 0, column});
     };
     ExprId e = lower(ast, pool_, ctx);
-    if (!pool_.is_constant(e)) throw InputError("the value of '" + what + "' is not a constant", SourceLoc{});
-    return pool_.node(e).value;
+    // Only parameters (and constants) may appear: no time, no variables, no der() or pre().
+    bool constant = !pool_.depends_on_time(e);
+    for (VarId v : pool_.variables(e))
+      if (!system_ || !system_->is_parameter(v)) constant = false;
+    if (!constant) throw InputError("the value of '" + what + "' is not a constant", SourceLoc{});
+    return e;
   } catch (const InputError& e) {
     SourceLoc where = value.where;
     if (e.where().column > 0 && where.column > 0) where.column += e.where().column;  // past the opening quote

@@ -7,6 +7,7 @@
 #include "core/alias.hpp"
 #include "core/graph.hpp"
 #include "core/name_list.hpp"
+#include "core/parameter_structure.hpp"
 
 namespace lever {
 namespace {
@@ -19,7 +20,9 @@ class Analyzer {
 
   DaeLayout run() {
     layout_.components = sys_.components.size();
-    layout_.flat_variables = sys_.variables.size();
+    // Parameters are inputs, not variables of the flattened model.
+    layout_.flat_variables = static_cast<std::size_t>(std::count_if(
+        sys_.variables.begin(), sys_.variables.end(), [](const FlatVariable& v) { return v.parameter < 0; }));
     layout_.flat_equations = sys_.equations.size();
     alias_ = eliminate_aliases(sys_);
     layout_.aliases_removed = alias_.removed;
@@ -61,8 +64,8 @@ class Analyzer {
   }
 
   bool is_unknown_base(VarId v) const {
-    return !alias_.eliminated[v] && sys_.variables[v].derivative_of == kNoVar && !sys_.variables[v].name.empty() &&
-           sys_.variables[v].name[0] != '$';
+    return !alias_.eliminated[v] && sys_.variables[v].derivative_of == kNoVar && sys_.variables[v].parameter < 0 &&
+           !sys_.variables[v].name.empty() && sys_.variables[v].name[0] != '$';
   }
 
   void build_graph() {
@@ -261,7 +264,7 @@ class Analyzer {
                          e.where, e.component);
       const ExprId expr = pool_.substitute(e.expr, resolved);
       auto lin = pool_.linear_in(expr, e.solves);
-      if (!lin || !pool_.is_constant(lin->first) || pool_.node(lin->first).value == 0.0)
+      if (!lin || !known_nonzero(sys_, lin->first))
         throw InputError("the discrete variable '" + sys_.variables[e.solves].name +
                              "' must be given explicitly by its equation (x = ...)",
                          e.where, e.component);
@@ -293,7 +296,7 @@ class Analyzer {
     };
     hooks.differentiate_row = [&](int r) {
       EquationInfo e = rows_[r];
-      e.expr = pool_.time_derivative(rows_[r].expr, [&](VarId x) { return pool_.variable(sys_.derivative(x)); });
+      e.expr = pool_.time_derivative(rows_[r].expr, [&](VarId x) { return sys_.derivative_expression(x); });
       e.differentiated = rows_[r].differentiated + 1;
       rows_.push_back(e);
       const int row = graph_.add_row(incidence(e.expr));
@@ -479,11 +482,12 @@ class Analyzer {
     for (const EquationInfo& e : rows_) layout_.equations.push_back(e);
   }
 
-  // An algebraic unknown that appears linearly with a constant coefficient is assigned, not iterated.
+  // An algebraic unknown that appears linearly with a known coefficient (a constant or tunable
+  // parameters) is assigned, not iterated.
   bool try_explicit(int r) {
     const VarId v = rows_[r].solves;
     auto lin = pool_.linear_in(rows_[r].expr, v);
-    if (!lin || !pool_.is_constant(lin->first) || pool_.node(lin->first).value == 0.0) return false;
+    if (!lin || !known_nonzero(sys_, lin->first)) return false;
     solution_[v] = pool_.div(pool_.neg(lin->second), lin->first);
     rows_[r].role = EquationRole::Explicit;
     ++layout_.explicit_count;
@@ -498,7 +502,7 @@ class Analyzer {
       slot = it->second;
       // Solved for the derivative when that is linear: F = y' - f(y) keeps the Jacobian diagonal.
       auto lin = pool_.linear_in(residual, v);
-      if (lin && pool_.is_constant(lin->first) && pool_.node(lin->first).value != 0.0)
+      if (lin && known_nonzero(sys_, lin->first))
         residual = pool_.add(pool_.variable(v), pool_.div(lin->second, lin->first));
       if (layout_.yp_vars[slot] != v) residual = pool_.substitute(residual, [&](VarId x) -> std::optional<ExprId> {
         if (x == v) return pool_.variable(layout_.yp_vars[slot]);
@@ -538,7 +542,7 @@ class Analyzer {
     layout_.observable.resize(n);
     for (VarId v = 0; v < n; ++v) {
       const FlatVariable& var = sys_.variables[v];
-      layout_.observable[v] = var.derivative_of == kNoVar && !var.name.empty() && var.name[0] != '$';
+      layout_.observable[v] = var.derivative_of == kNoVar && var.parameter < 0 && !var.name.empty() && var.name[0] != '$';
       const ExprId base = v < alias_.replacement.size() ? alias_.replacement[v] : pool_.variable(v);
       layout_.value_of[v] = pool_.substitute(base, resolved);
     }

@@ -34,7 +34,7 @@ std::vector<bool> reachable_from(const ExprPool& pool, const std::vector<ExprId>
 }  // namespace
 
 Tape::Tape(const ExprPool& pool, const std::vector<VarId>& inputs, const std::vector<ExprId>& outputs,
-           std::vector<const Table1D*> tables, std::vector<const Table2D*> tables2)
+           std::vector<const Table1D*> tables, std::vector<const Table2D*> tables2, std::size_t first_static)
     : tables_(std::move(tables)), tables2_(std::move(tables2)) {
   std::unordered_map<VarId, std::size_t> input_index;
   for (std::size_t i = 0; i < inputs.size(); ++i)
@@ -45,21 +45,27 @@ Tape::Tape(const ExprPool& pool, const std::vector<VarId>& inputs, const std::ve
 
   // Upwards in id order (topological): assign slots and emit instructions.
   std::vector<std::uint32_t> slot(reachable.size(), kNoSlot);
+  // Static: reads a static input, and nothing but static inputs and constants.
+  enum class Kind : std::uint8_t { Constant, Static, Dynamic };
+  std::vector<Kind> kind(reachable.size(), Kind::Dynamic);
+  std::vector<double>& workspace = initial_workspace_;
   for (ExprId e = 0; e < reachable.size(); ++e) {
     if (!reachable[e]) continue;
     const Node& n = pool.node(e);
-    const auto s = static_cast<std::uint32_t>(workspace_.size());
+    const auto s = static_cast<std::uint32_t>(workspace.size());
     slot[e] = s;
-    workspace_.push_back(n.op == Op::Const ? n.value : 0.0);
+    workspace.push_back(n.op == Op::Const ? n.value : 0.0);
     switch (n.op) {
-      case Op::Const: break;
+      case Op::Const: kind[e] = Kind::Constant; break;
       case Op::Time: time_slot_ = s; break;
       case Op::Var: {
         auto found = input_index.find(n.aux);
         if (found == input_index.end())
           throw std::invalid_argument("Tape: the outputs depend on variable " + std::to_string(n.aux) +
                                       ", which is not among the inputs");
-        input_slots_.emplace_back(found->second, s);
+        const bool is_static = found->second >= first_static;
+        kind[e] = is_static ? Kind::Static : Kind::Dynamic;
+        (is_static ? static_input_slots_ : input_slots_).emplace_back(found->second, s);
         break;
       }
       default: {
@@ -73,18 +79,35 @@ Tape::Tape(const ExprPool& pool, const std::vector<VarId>& inputs, const std::ve
         const int count = pool.children(e, kids);
         // Unused operands point at the first one, so every read stays inside the workspace.
         const auto operand = [&](int i) { return slot[kids[i < count ? i : 0]]; };
-        code_.push_back({n.op, n.fn, n.order, n.aux, s, operand(0), operand(1), operand(2)});
+        bool any_static = false, all_fixed = true;
+        for (int i = 0; i < count; ++i) {
+          any_static = any_static || kind[kids[i]] == Kind::Static;
+          all_fixed = all_fixed && kind[kids[i]] != Kind::Dynamic;
+        }
+        const bool is_static = any_static && all_fixed;
+        if (is_static) kind[e] = Kind::Static;
+        (is_static ? static_code_ : code_).push_back({n.op, n.fn, n.order, n.aux, s, operand(0), operand(1), operand(2)});
       }
     }
   }
   for (ExprId e : outputs) output_slots_.push_back(slot[e]);
+  workspace_ = initial_workspace_;
 }
 
-void Tape::evaluate(double t, const double* in, double* out) const {
-  double* w = workspace_.data();
+void Tape::bind(double* w, const double* in) const {
+  for (const auto& [index, s] : static_input_slots_) w[s] = in[index];
+  run(static_code_, w);
+}
+
+void Tape::evaluate(double* w, double t, const double* in, double* out) const {
   for (const auto& [index, s] : input_slots_) w[s] = in[index];
   if (time_slot_ != kNoSlot) w[time_slot_] = t;
-  for (const Instruction& i : code_) {
+  run(code_, w);
+  for (std::size_t k = 0; k < output_slots_.size(); ++k) out[k] = w[output_slots_[k]];
+}
+
+void Tape::run(const std::vector<Instruction>& code, double* w) const {
+  for (const Instruction& i : code) {
     // The commonest operations inline; the rest share apply_op with the reference evaluator.
     switch (i.op) {
       case Op::Add: w[i.dst] = w[i.a] + w[i.b]; break;
@@ -105,7 +128,6 @@ void Tape::evaluate(double t, const double* in, double* out) const {
       default: w[i.dst] = apply_op(i.op, i.fn, w[i.a], w[i.b]); break;
     }
   }
-  for (std::size_t k = 0; k < output_slots_.size(); ++k) out[k] = w[output_slots_[k]];
 }
 
 }  // namespace lever

@@ -198,9 +198,9 @@ TEST(MslSimpleGearShift, SpeedRatioPerGear) {
   const auto& clutch = s.column("clutch.mode");
   for (std::size_t k = 0; k < s.rows(); ++k) {
     const double t = s.time()[k];
-    if (t < 0.5) {
-      EXPECT_EQ(w_e[k], 0.0) << t;
-      EXPECT_EQ(w_l[k], 0.0) << t;
+    if (t < 0.5) {  // at rest; parameters as tape inputs leave round-off (1e-35) where folding left 0
+      EXPECT_NEAR(w_e[k], 0.0, 1e-30) << t;
+      EXPECT_NEAR(w_l[k], 0.0, 1e-30) << t;
     } else if (t > 0.6 && t < 2.0) {
       EXPECT_NEAR(w_l[k] / w_e[k], 0.4, 1e-8) << t;
       EXPECT_EQ(brake[k], 0.0) << t;   // stuck

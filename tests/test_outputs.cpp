@@ -194,8 +194,9 @@ TEST(OutputsObservable, EveryNamedVariableIsAnOutput) {
   for (const std::string& path : {kFirst, kSeriesResonance}) {
     const auto model = lever::load_model(path);
     std::set<std::string> named;
-    for (const lever::FlatVariable& v : model->system.variables)  // not der(x), not solver slots like "$cj"
-      if (v.derivative_of == lever::kNoVar && !v.name.starts_with("$")) named.insert(v.name);
+    // not der(x), not solver slots like "$cj", not the parameters' tape inputs
+    for (const lever::FlatVariable& v : model->system.variables)
+      if (v.derivative_of == lever::kNoVar && v.parameter < 0 && !v.name.starts_with("$")) named.insert(v.name);
     std::set<std::string> observable;
     for (lever::VarId v : model->observable_variables()) observable.insert(model->system.variables[v].name);
     EXPECT_EQ(observable, named) << path;

@@ -3,6 +3,7 @@
 
 #include "apps/lever/commands.hpp"
 #include "apps/lever/drive_modes.hpp"
+#include "apps/lever/parameter_listing.hpp"
 #include "core/model.hpp"
 
 namespace lever::cli {
@@ -26,19 +27,22 @@ std::function<int()> add_inspect(CLI::App& app) {
   auto equations = std::make_shared<bool>(false);
   auto variables = std::make_shared<bool>(false);
   auto constraints = std::make_shared<bool>(false);
+  auto parameters = std::make_shared<bool>(false);
   auto mode_name = std::make_shared<std::string>();
   cmd->add_option("model", *model_path, "netlist (.toml)")->required();
   cmd->add_flag("--equations", *equations, "list the equations");
   cmd->add_flag("--variables", *variables, "list the variables");
   cmd->add_flag("--constraints", *constraints,
                 "list the constraint forces (planetary tooth forces, clutch torques) with the equations that define them");
+  cmd->add_flag("--parameters", *parameters,
+                "list the parameters: value, unit, tunable (changed without a rebuild) or structural and why");
   cmd->add_option("--mode", *mode_name,
                   "with --constraints: only those acting in this mode of the netlist's [modes] (the clutches it locks)");
   return [=]() {
     auto model = load_model(*model_path);
     const FlatSystem& sys = model->system;
     const DaeLayout& layout = model->layout;
-    const bool all = !*equations && !*variables && !*constraints;
+    const bool all = !*equations && !*variables && !*constraints && !*parameters;
     const auto name = [&](VarId v) { return sys.variables[v].name; };
     const auto table = [&](std::uint32_t t) { return sys.table_names[t]; };
     const auto table2 = [&](std::uint32_t t) { return sys.table2_names[t]; };
@@ -100,6 +104,7 @@ std::function<int()> add_inspect(CLI::App& app) {
         std::cout << (idle.empty() ? " none\n" : "\n");
       }
     }
+    if (*parameters) print_parameters(std::cout, sys);
     if (*variables || all) {
       std::cout << "variables:\n";
       std::vector<bool> is_state(sys.variables.size(), false);
