@@ -50,15 +50,16 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
     parameter_index_.push_back(i);
     inputs_.push_back(sys_.parameters[i].var);
   }
-  packed_.assign(inputs_.size(), 0.0);
-  for (std::size_t k = 0; k < parameter_index_.size(); ++k) packed_[parameter_offset_ + k] = parameter(k).value;
   const auto tables = sys_.table_pointers();
   const auto tables2 = sys_.table2_pointers();
 
-  residual_tape_ = std::make_unique<Tape>(pool, inputs_, residuals, tables, tables2, parameter_offset_);
-  crossing_tape_ = std::make_unique<Tape>(pool, inputs_, crossings, tables, tables2, parameter_offset_);
-  update_tape_ = std::make_unique<Tape>(pool, inputs_, updates, tables, tables2, parameter_offset_);
-  slope_tape_ = std::make_unique<Tape>(pool, inputs_, slopes, tables, tables2, parameter_offset_);
+  const auto tape = [&](const std::vector<ExprId>& outputs) {
+    return std::make_unique<Tape>(pool, inputs_, outputs, tables, tables2, parameter_offset_);
+  };
+  tapes_[kResidual] = tape(residuals);
+  tapes_[kCrossing] = tape(crossings);
+  tapes_[kUpdate] = tape(updates);
+  tapes_[kSlope] = tape(slopes);
 
   // Jacobian entries dF_i/dy_j + cj*dF_i/dy'_j, sorted into compressed columns.
   std::vector<ExprId> partial_exprs;
@@ -79,16 +80,17 @@ CompiledDae::CompiledDae(FlatSystem& sys, const DaeLayout& layout)
     jac_exprs.push_back(expr);
   }
   for (std::size_t c = 0; c < n_; ++c) pattern_.col_start[c + 1] += pattern_.col_start[c];
-  jacobian_tape_ = std::make_unique<Tape>(pool, inputs_, jac_exprs, tables, tables2, parameter_offset_);
-  residual_jac_tape_ = std::make_unique<Tape>(pool, inputs_, partial_exprs, tables, tables2, parameter_offset_);
+  tapes_[kJacobian] = tape(jac_exprs);
+  tapes_[kResidualJacobian] = tape(partial_exprs);
 
   constraint_count_ = constraints.size();
-  constraint_tape_ = std::make_unique<Tape>(pool, inputs_, constraints, tables, tables2, parameter_offset_);
+  tapes_[kConstraint] = tape(constraints);
   std::vector<ExprId> constraint_partials;
   constraint_entries_ = partials(constraints, constraint_partials);
-  constraint_jac_tape_ = std::make_unique<Tape>(pool, inputs_, constraint_partials, tables, tables2, parameter_offset_);
-  bind_parameters();
+  tapes_[kConstraintJacobian] = tape(constraint_partials);
 }
+
+CompiledDae::~CompiledDae() = default;
 
 // Every relation (a < b, ...) is replaced by an input holding its value since the last event, and
 // gets the crossing function a - b for IDA's root finder (DESIGN.md, hybrid behaviour).
@@ -193,56 +195,10 @@ std::vector<CompiledDae::Entry> CompiledDae::partials(const std::vector<ExprId>&
   return entries;
 }
 
-const double* CompiledDae::pack(const double* y, const double* yp, double cj) const {
-  std::memcpy(packed_.data(), y, n_ * sizeof(double));
-  std::memcpy(packed_.data() + n_, yp, n_states_ * sizeof(double));
-  packed_[n_ + n_states_] = cj;
-  return packed_.data();
-}
-
-std::span<double> CompiledDae::discrete_state() {
-  return {packed_.data() + event_state_offset_, layout_.discrete_vars.size()};
-}
-std::span<double> CompiledDae::pre_state() {
-  return {packed_.data() + event_state_offset_ + layout_.discrete_vars.size(), layout_.pre_vars.size()};
-}
-std::span<double> CompiledDae::relation_state() { return {packed_.data() + initial_slot_ + 1, relations_.size()}; }
-std::span<const double> CompiledDae::relation_state() const {
-  return {packed_.data() + initial_slot_ + 1, relations_.size()};
-}
-void CompiledDae::set_initial(bool initial) { packed_[initial_slot_] = initial ? 1.0 : 0.0; }
-
 std::size_t CompiledDae::find_parameter(const std::string& name) const {
   for (std::size_t k = 0; k < parameter_index_.size(); ++k)
     if (parameter(k).name == name) return k;
-  return static_cast<std::size_t>(-1);
-}
-
-void CompiledDae::set_parameter(std::size_t k, double value) {
-  const FlatParameter& p = parameter(k);
-  if (!p.tunable)
-    throw InputError("parameter '" + p.name + "' is structural (" + p.structural_reason + "): changing it needs a rebuild");
-  packed_[parameter_offset_ + k] = value;
-  bind_parameters();
-}
-
-void CompiledDae::bind_parameters() {
-  for (Tape* tape : {residual_tape_.get(), jacobian_tape_.get(), constraint_tape_.get(), constraint_jac_tape_.get(),
-                     residual_jac_tape_.get(), crossing_tape_.get(), update_tape_.get(), slope_tape_.get()})
-    tape->bind(packed_.data());
-  ++parameter_epoch_;
-}
-
-void CompiledDae::crossings(double t, const double* y, const double* yp, double* g) const {
-  if (!relations_.empty()) crossing_tape_->evaluate(t, pack(y, yp, 0.0), g);
-}
-
-void CompiledDae::crossing_slopes(double t, const double* y, const double* yp, double* slopes) const {
-  if (!relations_.empty()) slope_tape_->evaluate(t, pack(y, yp, 0.0), slopes);
-}
-
-void CompiledDae::discrete_update(double t, const double* y, const double* yp, double* values) const {
-  if (!layout_.discrete_vars.empty()) update_tape_->evaluate(t, pack(y, yp, 0.0), values);
+  return npos;
 }
 
 bool CompiledDae::relation_holds(std::size_t k, double crossing) const {
@@ -256,47 +212,109 @@ bool CompiledDae::relation_holds(std::size_t k, double crossing) const {
   }
 }
 
-void CompiledDae::residual(double t, const double* y, const double* yp, double* r) const {
-  residual_tape_->evaluate(t, pack(y, yp, 0.0), r);
+// --- DaeContext ---
+
+DaeContext::DaeContext(const CompiledDae& dae) : dae_(&dae), packed_(dae.inputs_.size(), 0.0) {
+  for (std::size_t k = 0; k < dae.parameter_count(); ++k) packed_[dae.parameter_offset_ + k] = dae.parameter(k).value;
+  for (const auto& tape : dae.tapes_) workspaces_.push_back(tape->new_workspace());
+  start_.reserve(dae.sys_.variables.size());
+  for (const FlatVariable& v : dae.sys_.variables) start_.push_back(v.start);
+  bind_parameters();
 }
 
-void CompiledDae::jacobian(double t, const double* y, const double* yp, double cj, double* values) const {
-  jacobian_tape_->evaluate(t, pack(y, yp, cj), values);
+void DaeContext::set_parameter(std::size_t k, double value) {
+  const FlatParameter& p = dae_->parameter(k);
+  if (!p.tunable)
+    throw InputError("parameter '" + p.name + "' is structural (" + p.structural_reason + "): changing it needs a rebuild");
+  packed_[dae_->parameter_offset_ + k] = value;
+  bind_parameters();
 }
 
-void CompiledDae::constraints(double t, const double* y, const double* yp, double* g) const {
-  if (constraint_count_) constraint_tape_->evaluate(t, pack(y, yp, 0.0), g);
+void DaeContext::bind_parameters() {
+  for (std::size_t k = 0; k < CompiledDae::kTapeKinds; ++k) dae_->tapes_[k]->bind(workspaces_[k].data(), packed_.data());
+  ++parameter_epoch_;
 }
 
-void CompiledDae::constraint_jacobian(double t, const double* y, const double* yp, double* values) const {
-  if (!constraint_entries_.empty()) constraint_jac_tape_->evaluate(t, pack(y, yp, 0.0), values);
+const double* DaeContext::pack(const double* y, const double* yp, double cj) const {
+  const std::size_t n = dae_->n_, ns = dae_->n_states_;
+  std::memcpy(packed_.data(), y, n * sizeof(double));
+  std::memcpy(packed_.data() + n, yp, ns * sizeof(double));
+  packed_[n + ns] = cj;
+  return packed_.data();
 }
 
-void CompiledDae::residual_jacobian(double t, const double* y, const double* yp, double* values) const {
-  if (!residual_entries_.empty()) residual_jac_tape_->evaluate(t, pack(y, yp, 0.0), values);
+void DaeContext::evaluate(CompiledDae::TapeKind kind, double t, const double* y, const double* yp, double cj,
+                          double* out) const {
+  dae_->tapes_[kind]->evaluate(workspaces_[kind].data(), t, pack(y, yp, cj), out);
 }
 
-CompiledDae::Outputs CompiledDae::outputs(const std::vector<VarId>& vars) const {
+std::span<double> DaeContext::discrete_state() {
+  return {packed_.data() + dae_->event_state_offset_, dae_->layout_.discrete_vars.size()};
+}
+std::span<double> DaeContext::pre_state() {
+  return {packed_.data() + dae_->event_state_offset_ + dae_->layout_.discrete_vars.size(), dae_->layout_.pre_vars.size()};
+}
+std::span<double> DaeContext::relation_state() {
+  return {packed_.data() + dae_->initial_slot_ + 1, dae_->relations_.size()};
+}
+std::span<const double> DaeContext::relation_state() const {
+  return {packed_.data() + dae_->initial_slot_ + 1, dae_->relations_.size()};
+}
+void DaeContext::set_initial(bool initial) { packed_[dae_->initial_slot_] = initial ? 1.0 : 0.0; }
+
+void DaeContext::residual(double t, const double* y, const double* yp, double* r) const {
+  evaluate(CompiledDae::kResidual, t, y, yp, 0.0, r);
+}
+
+void DaeContext::jacobian(double t, const double* y, const double* yp, double cj, double* values) const {
+  evaluate(CompiledDae::kJacobian, t, y, yp, cj, values);
+}
+
+void DaeContext::constraints(double t, const double* y, const double* yp, double* g) const {
+  if (dae_->constraint_count_) evaluate(CompiledDae::kConstraint, t, y, yp, 0.0, g);
+}
+
+void DaeContext::constraint_jacobian(double t, const double* y, const double* yp, double* values) const {
+  if (!dae_->constraint_entries_.empty()) evaluate(CompiledDae::kConstraintJacobian, t, y, yp, 0.0, values);
+}
+
+void DaeContext::residual_jacobian(double t, const double* y, const double* yp, double* values) const {
+  if (!dae_->residual_entries_.empty()) evaluate(CompiledDae::kResidualJacobian, t, y, yp, 0.0, values);
+}
+
+void DaeContext::crossings(double t, const double* y, const double* yp, double* g) const {
+  if (!dae_->relations_.empty()) evaluate(CompiledDae::kCrossing, t, y, yp, 0.0, g);
+}
+
+void DaeContext::crossing_slopes(double t, const double* y, const double* yp, double* slopes) const {
+  if (!dae_->relations_.empty()) evaluate(CompiledDae::kSlope, t, y, yp, 0.0, slopes);
+}
+
+void DaeContext::discrete_update(double t, const double* y, const double* yp, double* values) const {
+  if (!dae_->layout_.discrete_vars.empty()) evaluate(CompiledDae::kUpdate, t, y, yp, 0.0, values);
+}
+
+DaeContext::Outputs DaeContext::outputs(const std::vector<VarId>& vars) const {
   Outputs out;
-  out.dae_ = this;
+  out.context_ = this;
   out.count_ = vars.size();
   std::vector<ExprId> exprs;
   exprs.reserve(vars.size());
-  for (VarId v : vars) exprs.push_back(frozen_value_of_[v]);
-  out.tape_ = std::make_unique<Tape>(sys_.pool, inputs_, exprs, sys_.table_pointers(), sys_.table2_pointers(),
-                                     parameter_offset_);
-  out.tape_->bind(packed_.data());
-  out.bound_epoch_ = parameter_epoch_;
+  for (VarId v : vars) exprs.push_back(dae_->frozen_value_of_[v]);
+  const FlatSystem& sys = dae_->sys_;
+  out.tape_ = std::make_unique<Tape>(sys.pool, dae_->inputs_, exprs, sys.table_pointers(), sys.table2_pointers(),
+                                     dae_->parameter_offset_);
+  out.workspace_ = out.tape_->new_workspace();
   return out;
 }
 
-void CompiledDae::Outputs::evaluate(double t, const double* y, const double* yp, double* out) const {
-  const double* in = dae_->pack(y, yp, 0.0);
-  if (bound_epoch_ != dae_->parameter_epoch_) {
-    tape_->bind(in);
-    bound_epoch_ = dae_->parameter_epoch_;
+void DaeContext::Outputs::evaluate(double t, const double* y, const double* yp, double* out) const {
+  const double* in = context_->pack(y, yp, 0.0);
+  if (bound_epoch_ != context_->parameter_epoch_) {  // parameters set since the last evaluation
+    tape_->bind(workspace_.data(), in);
+    bound_epoch_ = context_->parameter_epoch_;
   }
-  tape_->evaluate(t, in, out);
+  tape_->evaluate(workspace_.data(), t, in, out);
 }
 
 }  // namespace lever

@@ -35,7 +35,7 @@ std::vector<VarId> pre_bases(const FlatSystem& sys, const DaeLayout& layout) {
 
 }  // namespace
 
-EventHandler::EventHandler(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double horizon)
+EventHandler::EventHandler(DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout, double horizon)
     : dae_(dae),
       sys_(sys),
       layout_(layout),
@@ -46,11 +46,11 @@ EventHandler::EventHandler(CompiledDae& dae, const FlatSystem& sys, const DaeLay
 void EventHandler::prepare_start(double t0) {
   dae_.set_initial(true);
   auto discrete = dae_.discrete_state();
-  for (std::size_t d = 0; d < discrete.size(); ++d) discrete[d] = sys_.variables[layout_.discrete_vars[d]].start;
+  for (std::size_t d = 0; d < discrete.size(); ++d) discrete[d] = dae_.start(layout_.discrete_vars[d]);
   auto pre = dae_.pre_state();
-  for (std::size_t p = 0; p < pre.size(); ++p) pre[p] = sys_.variables[sys_.variables[layout_.pre_vars[p]].pre_of].start;
+  for (std::size_t p = 0; p < pre.size(); ++p) pre[p] = dae_.start(sys_.variables[layout_.pre_vars[p]].pre_of);
   std::vector<double> y(dae_.size()), yp(dae_.size(), 0.0), g(dae_.relation_count());
-  for (std::size_t i = 0; i < y.size(); ++i) y[i] = sys_.variables[layout_.y_vars[i]].start;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = dae_.start(layout_.y_vars[i]);
   // Relations may depend on other relations (a Step's output inside fn <= 0): settle them.
   auto relations = dae_.relation_state();
   for (int round = 0; round < kMaxIterations; ++round) {

@@ -20,7 +20,7 @@ class EventHandler {
  public:
   // horizon: the simulated time span; more than 100 events in a row, each within 1e-9 of it
   // from the one before, are reported as chattering.
-  EventHandler(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double horizon);
+  EventHandler(DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout, double horizon);
 
   bool any() const { return dae_.relation_count() > 0 || !layout_.discrete_vars.empty(); }
   // Discrete variables and pre() at their start values, relations evaluated at the start values.
@@ -53,12 +53,12 @@ class EventHandler {
   std::string relation_names(const std::set<std::size_t>& relations) const;
   void mask_irrelevant_relations(double t, const std::vector<double>& y, const std::vector<double>& yp);
 
-  CompiledDae& dae_;
+  DaeContext& dae_;
   const FlatSystem& sys_;
   const DaeLayout& layout_;
   double horizon_;
   EventReinitializer reinitialize_;
-  CompiledDae::Outputs pre_sources_;  // the variables pre() refers to
+  DaeContext::Outputs pre_sources_;  // the variables pre() refers to
   std::vector<char> active_;  // per relation: its root function is watched until the next event
   long events_ = 0;
   double last_event_time_ = -1e300;

@@ -19,7 +19,7 @@ class InitSystem {
  public:
   // at_event: the states are known (they are continuous across an event); only the algebraic
   // unknowns and the derivatives are solved for, and start-time conditions do not apply.
-  InitSystem(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0, bool at_event)
+  InitSystem(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout, double t0, bool at_event)
       : dae_(dae), sys_(sys), layout_(layout), t0_(t0), n_(dae.size()), ns_(dae.states()),
         m_(at_event ? 0 : dae.constraint_count()) {}
 
@@ -27,7 +27,7 @@ class InitSystem {
     InitialValues out;
     out.y.resize(n_);
     out.yp.assign(ns_, 0.0);
-    for (std::size_t i = 0; i < n_; ++i) out.y[i] = sys_.variables[layout_.y_vars[i]].start;
+    for (std::size_t i = 0; i < n_; ++i) out.y[i] = dae_.start(layout_.y_vars[i]);
     return solve_from(std::move(out));
   }
 
@@ -65,7 +65,7 @@ class InitSystem {
     std::size_t fixed_index = 0;
     for (std::size_t j = 0; j < k; ++j) fixed_index += layout_.constraint_equation[j] < 0 ? 1 : 0;
     const FlatVariable& v = sys_.variables[layout_.fixed_algebraic[fixed_index]];
-    return "fixed start " + v.name + " = " + std::to_string(v.start);
+    return "fixed start " + v.name + " = " + std::to_string(dae_.start(layout_.fixed_algebraic[fixed_index]));
   }
 
   void choose_unknowns() {
@@ -204,7 +204,7 @@ class InitSystem {
     }
   }
 
-  const CompiledDae& dae_;
+  const DaeContext& dae_;
   const FlatSystem& sys_;
   const DaeLayout& layout_;
   double t0_;
@@ -217,16 +217,16 @@ class InitSystem {
 
 }  // namespace
 
-InitialValues initialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0) {
+InitialValues initialize(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout, double t0) {
   return InitSystem(dae, sys, layout, t0, false).solve();
 }
 
 struct EventReinitializer::Impl {
-  Impl(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout) : system(dae, sys, layout, 0.0, true) {}
+  Impl(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout) : system(dae, sys, layout, 0.0, true) {}
   InitSystem system;
 };
 
-EventReinitializer::EventReinitializer(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout)
+EventReinitializer::EventReinitializer(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout)
     : impl_(std::make_unique<Impl>(dae, sys, layout)), states_(dae.states()) {}
 
 EventReinitializer::~EventReinitializer() = default;

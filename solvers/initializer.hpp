@@ -24,7 +24,7 @@ struct InitialValues {
 
 // Throws InputError when the fixed start values over-determine the constraints (naming them),
 // SolverError when Newton does not converge (naming the worst equations).
-InitialValues initialize(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout, double t0);
+InitialValues initialize(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout, double t0);
 
 // After an event: keeps the states of y, solves the algebraic part of y and the derivatives y'
 // (y' has size dae.size(); only its first dae.states() entries are used) from the current guess.
@@ -32,7 +32,7 @@ InitialValues initialize(const CompiledDae& dae, const FlatSystem& sys, const Da
 // found at the first event and kept for the run (a drive cycle has hundreds of events).
 class EventReinitializer {
  public:
-  EventReinitializer(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout);
+  EventReinitializer(const DaeContext& dae, const FlatSystem& sys, const DaeLayout& layout);
   ~EventReinitializer();
   void operator()(double t, std::vector<double>& y, std::vector<double>& yp);
 

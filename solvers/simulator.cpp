@@ -28,7 +28,7 @@ struct IdaRun {
   void* mem = nullptr;
   std::string last_message;
 
-  const CompiledDae* dae = nullptr;
+  const DaeContext* dae = nullptr;
   const EventHandler* events = nullptr;
   std::vector<double> jac_values;
   bool dense = false;
@@ -149,14 +149,22 @@ std::string failure_report(IdaRun& run, const DaeLayout& layout, const FlatSyste
 
 }  // namespace
 
-Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
-                 const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats) {
+Results simulate(const CompiledDae& dae, const FlatSystem&, const DaeLayout&, const SimulationOptions& options,
+                 const std::vector<VarId>& outputs, SolverStats* stats) {
+  DaeContext run(dae);
+  return simulate(run, options, outputs, stats);
+}
+
+Results simulate(DaeContext& dae, const SimulationOptions& options, const std::vector<VarId>& outputs,
+                 SolverStats* stats) {
+  const FlatSystem& sys = dae.model().system();
+  const DaeLayout& layout = dae.model().layout();
   Results results;
   for (VarId v : outputs) {
     results.names.push_back(sys.variables[v].name);
     results.descriptions.push_back(sys.variables[v].unit.empty() ? "" : "[" + sys.variables[v].unit + "]");
   }
-  const CompiledDae::Outputs sampler = dae.outputs(outputs);
+  const DaeContext::Outputs sampler = dae.outputs(outputs);
   const std::vector<double> times = output_times(options);
   EventHandler events(dae, sys, layout, options.stop_time - options.start_time);
   events.prepare_start(options.start_time);

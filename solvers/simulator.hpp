@@ -54,10 +54,15 @@ struct SolverStats {
 // (0.93 vs 1.23 ms); DESIGN.md's crossover of about 20 was for a denser Jacobian.
 inline constexpr std::size_t kDenseLimit = 8;
 
-// Integrates from consistent initial values and samples `outputs` (flat variables) at every
-// output time. Throws SolverError naming the time, step size and the variables with the
-// largest error contributions when IDA fails.
-Results simulate(CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
+// Integrates one run from consistent initial values and samples `outputs` (flat variables) at
+// every output time. The run's parameters and start values are the context's; it also holds the
+// event state, so concurrent runs of one compiled model each need their own context. Throws
+// SolverError naming the time, step size and the variables with the largest error
+// contributions when IDA fails.
+Results simulate(DaeContext& run, const SimulationOptions& options, const std::vector<VarId>& outputs,
+                 SolverStats* stats = nullptr);
+// The same in a fresh context: the parameters and start values the model was built with.
+Results simulate(const CompiledDae& dae, const FlatSystem& sys, const DaeLayout& layout,
                  const SimulationOptions& options, const std::vector<VarId>& outputs, SolverStats* stats = nullptr);
 
 }  // namespace lever

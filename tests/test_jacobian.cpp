@@ -20,7 +20,7 @@ void expect_jacobian_matches_differences(const std::string& netlist) {
   for (auto& v : y) v = uniform(rng);
   for (auto& v : yp) v = uniform(rng);
   // h = 1e-6 (the values are of order 1)
-  test::expect_jacobian_matches_differences(*model->dae, 0.3, y, yp, 250.0, 1e-6, netlist);
+  test::expect_jacobian_matches_differences(DaeContext(*model->dae), 0.3, y, yp, 250.0, 1e-6, netlist);
 }
 
 TEST(Jacobian, MatchesFiniteDifferencesFirst) { expect_jacobian_matches_differences("models/msl/First.toml"); }

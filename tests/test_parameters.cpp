@@ -30,12 +30,12 @@ double column_at(const Results& r, const std::string& name, std::size_t row) {
 TEST(Parameters, RcResistanceChangedOnTheCompiledModelFollowsTheClosedForm) {
   const auto model = load_model(test::test_model("rc_discharge.toml"));
   const std::size_t r = model->dae->find_parameter("resistor.R");
-  ASSERT_NE(r, static_cast<std::size_t>(-1));
+  ASSERT_NE(r, CompiledDae::npos);
   EXPECT_TRUE(model->dae->parameter(r).tunable);
   EXPECT_EQ(model->dae->parameter(r).unit, "Ohm");
-  model->dae->set_parameter(r, 2000.0);  // R*C = 2 s
-  const SimulationOptions options = options_from(model->netlist.settings);
-  const Results results = simulate(*model->dae, model->system, model->layout, options, model->observable_variables());
+  DaeContext run(*model->dae);
+  run.set_parameter(r, 2000.0);  // R*C = 2 s
+  const Results results = simulate(run, options_from(model->netlist.settings), model->observable_variables());
   for (std::size_t k = 0; k < results.time.size(); k += 50) {
     const double t = results.time[k];
     EXPECT_NEAR(column_at(results, "capacitor.v", k), 10.0 * std::exp(-t / 2.0), 1e-6) << "t = " << t;
@@ -96,10 +96,9 @@ TEST(Parameters, EachParameterIsTunableOrStructuralForItsReason) {
 
 TEST(Parameters, ADerivedParameterFollowsTheOneItReads) {
   PartsModel m;
-  CompiledDae& dae = *m.model->dae;
-  dae.set_parameter(dae.find_parameter("parts.a"), 4.0);
-  const Results r = simulate(dae, m.model->system, m.model->layout, options_from(m.model->netlist.settings),
-                             m.model->observable_variables());
+  DaeContext run(*m.model->dae);
+  run.set_parameter(m.model->dae->find_parameter("parts.a"), 4.0);
+  const Results r = simulate(run, options_from(m.model->netlist.settings), m.model->observable_variables());
   const std::size_t last = r.time.size() - 1;
   const double x = 3.0 * std::exp(-4.0 * r.time[last]);
   EXPECT_NEAR(column_at(r, "parts.x", last), x, 1e-7);
@@ -110,10 +109,11 @@ TEST(Parameters, ADerivedParameterFollowsTheOneItReads) {
 
 TEST(Parameters, SettingAStructuralParameterNeedsARebuild) {
   PartsModel m;
-  EXPECT_EQ(m.model->dae->find_parameter("parts.half_a"), static_cast<std::size_t>(-1));  // derived: not an input
+  EXPECT_EQ(m.model->dae->find_parameter("parts.half_a"), CompiledDae::npos);  // derived: not an input
   const std::size_t j = m.model->dae->find_parameter("parts.J");
-  ASSERT_NE(j, static_cast<std::size_t>(-1));
-  EXPECT_THROW(m.model->dae->set_parameter(j, 1.0), InputError);
+  ASSERT_NE(j, CompiledDae::npos);
+  DaeContext run(*m.model->dae);
+  EXPECT_THROW(run.set_parameter(j, 1.0), InputError);
 }
 
 // A tunable coefficient is nonzero to the structural analysis: R*i = v is solved for i, so the

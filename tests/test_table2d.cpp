@@ -374,7 +374,7 @@ TEST_F(Table2DNetlist, IntegralOfABilinearTableMatchesItsClosedForm) {
 
 TEST_F(Table2DNetlist, CompiledJacobianMatchesFiniteDifferences) {
   auto model = load_model(netlist("Coupled", 1.0));
-  const CompiledDae& dae = *model->dae;
+  const DaeContext dae(*model->dae);
   const std::size_t n = dae.size();
   ASSERT_GE(dae.states(), 2u);
   std::mt19937 rng(11);

@@ -36,7 +36,7 @@ std::function<int()> add_check(CLI::App& app) {
       throw explained(e, *model_path);
     }
     const DaeLayout& l = model->layout;
-    const InitialValues init = initialize(*model->dae, model->system, l, model->netlist.settings.start_time);
+    const InitialValues init = initialize(DaeContext(*model->dae), model->system, l, model->netlist.settings.start_time);
     std::cout << "model " << model->system.model_name << ": ok\n"
               << "  components               " << l.components << "\n"
               << "  variables (flattened)    " << l.flat_variables << "\n"

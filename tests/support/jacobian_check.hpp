@@ -12,7 +12,7 @@
 namespace lever::test {
 
 // h: the difference step for y_j (y'_j moves by cj*h, as in IDA's iteration matrix).
-inline void expect_jacobian_matches_differences(const CompiledDae& dae, double t, const std::vector<double>& y,
+inline void expect_jacobian_matches_differences(const DaeContext& dae, double t, const std::vector<double>& y,
                                                 const std::vector<double>& yp, double cj, double h,
                                                 const std::string& where) {
   const std::size_t n = dae.size(), ns = dae.states();
