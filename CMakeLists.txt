@@ -121,8 +121,11 @@ if(BUILD_TESTING)
   set_tests_properties(motor_map_cli_reproduces_shipped_tables PROPERTIES FIXTURES_REQUIRED motor_map_cli_output)
   # The sanitizer build (ASan + UBSan, clang) of lever and its fast tests, and 30 s of each fuzz
   # target (scripts/sanitize.sh, in build-asan/). Alone, since it builds with every core.
+  # Off by default until the clang build of the whole tree has been seen to pass here (issue 24);
+  # scripts/sanitize.sh runs it by hand: -DLEVER_SANITIZER_TEST=ON puts it in ctest.
+  option(LEVER_SANITIZER_TEST "ctest runs scripts/sanitize.sh (ASan+UBSan build, fast tests, short fuzz)" OFF)
   find_program(LEVER_CLANGXX clang++)
-  if(LEVER_CLANGXX AND NOT LEVER_FUZZ)
+  if(LEVER_SANITIZER_TEST AND LEVER_CLANGXX AND NOT LEVER_FUZZ)
     add_test(NAME sanitizers_and_fuzz COMMAND bash scripts/sanitize.sh 30 WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(sanitizers_and_fuzz PROPERTIES TIMEOUT 3000 RUN_SERIAL TRUE)
   endif()

@@ -601,4 +601,15 @@ Diagnosis run_diagnosis(const DiagnoseRequest& request) {
   return d;
 }
 
+std::vector<const RecordingFigures*> recordings_by_effect_share(const Diagnosis& d) {
+  std::vector<const RecordingFigures*> order;
+  for (const RecordingFigures& r : d.recordings) order.push_back(&r);
+  const auto share = [](const RecordingFigures* r) {
+    const double base = r->before.simulated_energy_J.value_or(0.0);
+    return r->effect_energy_J && base != 0.0 ? std::abs(*r->effect_energy_J / base) : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return share(a) > share(b); });
+  return order;
+}
+
 }  // namespace lever::diagnose

@@ -127,4 +127,8 @@ struct Diagnosis {
 // Runs the diagnosis. Bad input: InputError (exit 2); solver failure of the model as written: SolverError.
 Diagnosis run_diagnosis(const DiagnoseRequest& request);
 
+// The recordings, the one the found effects move most (their energy over the model's) first: the
+// order in which stdout and the report show before and after.
+std::vector<const RecordingFigures*> recordings_by_effect_share(const Diagnosis& d);
+
 }  // namespace lever::diagnose

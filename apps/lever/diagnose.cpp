@@ -87,13 +87,7 @@ void print_candidates(const std::vector<diagnose::CandidateResult>& candidates) 
 // `lever simulate model_revised.toml --replay` gives it), the one the effects move most first.
 void print_recordings(const diagnose::Diagnosis& d) {
   if (d.found.empty() || d.recordings.empty()) return;
-  std::vector<const diagnose::RecordingFigures*> order;
-  for (const diagnose::RecordingFigures& r : d.recordings) order.push_back(&r);
-  const auto share = [](const diagnose::RecordingFigures* r) {
-    const double base = r->before.simulated_energy_J.value_or(0.0);
-    return r->effect_energy_J && base != 0.0 ? std::abs(*r->effect_energy_J / base) : 0.0;
-  };
-  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return share(a) > share(b); });
+  const auto order = diagnose::recordings_by_effect_share(d);
   std::cout << "  battery-energy error per recording, model as written -> revised model (replayed), largest effect first:\n";
   for (const diagnose::RecordingFigures* r : order) {
     char line[400];

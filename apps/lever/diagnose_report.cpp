@@ -120,13 +120,7 @@ void defects_section(SvgWriter& html, const diagnose::Diagnosis& d) {
 // model_revised.toml --replay RECORDING`).
 void recordings_table(SvgWriter& html, const diagnose::Diagnosis& d) {
   if (d.found.empty() || d.recordings.empty()) return;
-  std::vector<const diagnose::RecordingFigures*> order;
-  for (const diagnose::RecordingFigures& r : d.recordings) order.push_back(&r);
-  const auto share = [](const diagnose::RecordingFigures* r) {
-    const double base = r->before.simulated_energy_J.value_or(0.0);
-    return r->effect_energy_J && base != 0.0 ? std::abs(*r->effect_energy_J / base) : 0.0;
-  };
-  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return share(a) > share(b); });
+  const auto order = diagnose::recordings_by_effect_share(d);
   const auto pct = [](const std::optional<double>& v) { return v ? number(*v, "%.3g") + " %" : std::string("n/a"); };
   html.text("h3", {}, "Battery energy per recording, before and after (the revised model replayed)");
   html.open("table", {{"class", "recordings"}});

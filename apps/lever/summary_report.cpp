@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace lever::cli {
 void print_summary_table(std::ostream& out, const std::vector<SummaryEntry>& entries, const std::vector<double>& values) {
@@ -33,12 +34,13 @@ std::string summary_json(const std::string& model, double stop_time, const std::
   // Entries in netlist order; a dotted name opens (or continues) a nested object.
   struct Node {
     std::vector<std::pair<std::string, std::string>> fields;  // key, JSON text
-    std::vector<std::pair<std::string, Node>> groups;
+    // held by pointer: a pair holding the struct being defined is an incomplete type to clang
+    std::vector<std::pair<std::string, std::unique_ptr<Node>>> groups;
     Node& group(const std::string& key) {
       for (auto& [k, n] : groups)
-        if (k == key) return n;
+        if (k == key) return *n;
       fields.emplace_back(key, "");  // marks the group's place among the fields
-      return groups.emplace_back(key, Node{}).second;
+      return *groups.emplace_back(key, std::make_unique<Node>()).second;
     }
     std::string text(const std::string& indent) const {
       std::string out = "{";
@@ -47,7 +49,7 @@ std::string summary_json(const std::string& model, double stop_time, const std::
         std::string body = value;
         if (body.empty())
           for (const auto& [g, n] : groups)
-            if (g == key) body = n.text(indent + "  ");
+            if (g == key) body = n->text(indent + "  ");
         out += std::string(k ? "," : "") + "\n" + indent + "  " + json_string(key) + ": " + body;
       }
       return out + "\n" + indent + "}";
